@@ -1,0 +1,85 @@
+"""Compiling generated C into a shared library, cached by content.
+
+The cache key is the SHA-256 of every source and header, the compiler's
+version line and the flags, so a regenerated model or a different compiler
+never reuses a stale library. Libraries go to ``$NNOSC_CACHE`` (default
+``~/.cache/nnosc``) and appear there atomically.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+from nnosc.errors import BuildError
+
+DEFAULT_FLAGS = ("-std=c99", "-O2", "-fPIC")
+
+
+def cache_dir() -> Path:
+    """Folder of compiled libraries."""
+    return Path(os.environ.get("NNOSC_CACHE", Path.home() / ".cache" / "nnosc"))
+
+
+def _compiler() -> str:
+    cc = os.environ.get("CC", "cc")
+    if shutil.which(cc) is None:
+        raise BuildError(f"C compiler '{cc}' not found; install gcc or set CC")
+    return cc
+
+
+def _key(sources: list[Path], headers: list[Path], cc: str, flags: tuple[str, ...]) -> str:
+    h = hashlib.sha256()
+    version = subprocess.run([cc, "--version"], capture_output=True, text=True).stdout.splitlines()[:1]
+    h.update(repr((version, flags)).encode())
+    for p in sorted(sources + headers):
+        h.update(p.name.encode() + b"\0" + p.read_bytes() + b"\0")
+    return h.hexdigest()[:24]
+
+
+def shared_library(folder: str | Path, flags: tuple[str, ...] = DEFAULT_FLAGS, jobs: int | None = None) -> Path:
+    """Compile every ``*.c`` of ``folder`` into one shared library; return its path.
+
+    Parameters
+    ----------
+    folder : a generated robot folder.
+    flags : compiler flags (``-fPIC`` is needed for a shared library).
+    jobs : parallel compiler processes (default: the number of CPUs).
+    """
+    folder = Path(folder)
+    sources = sorted(folder.glob("*.c"))
+    if not sources:
+        raise BuildError(f"no C sources in {folder}")
+    cc = _compiler()
+    key = _key(sources, sorted(folder.glob("*.h")), cc, tuple(flags))
+    lib = cache_dir() / f"{folder.name}-{key}.so"
+    if lib.is_file():
+        return lib
+    lib.parent.mkdir(parents=True, exist_ok=True)
+    work = Path(tempfile.mkdtemp(prefix="build-", dir=lib.parent))
+    try:
+        def compile_one(src: Path) -> Path:
+            obj = work / (src.stem + ".o")
+            _run([cc, *flags, "-c", str(src), "-o", str(obj)])
+            return obj
+
+        with ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:
+            objects = list(pool.map(compile_one, sources))
+        tmp_lib = work / "lib.so"
+        _run([cc, "-shared", *[str(o) for o in objects], "-o", str(tmp_lib), "-lm"])
+        os.replace(tmp_lib, lib)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    return lib
+
+
+def _run(cmd: list[str]) -> None:
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    if proc.returncode != 0:
+        first = (proc.stderr.strip().splitlines() or ["(no output)"])[0]
+        raise BuildError(f"compiling failed: {' '.join(cmd[:2])} ... : {first}")
