@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from nnosc.codegen import bridge, emit, opspace, urdf
+from nnosc.codegen import baselines, bridge, controller, emit, opspace, urdf
 
 PUMA560_URDF = Path(__file__).parent / "robots" / "puma560" / "puma560.urdf"
 PUMA560_TIP = "flange"
@@ -23,6 +23,7 @@ def generate(
     name: str | None = None,
     R_ref: np.ndarray | None = None,
     q_ref: np.ndarray | None = None,
+    layout: controller.NNLayout | None = None,
 ) -> Path:
     """Generate the C model of a 6-dof arm; return the folder written.
 
@@ -36,6 +37,7 @@ def generate(
     q_ref : joint configuration [rad] whose tip orientation is R_ref, used when
         R_ref is not given (default: PUMA560_QREF for the shipped PUMA, else
         zeros).
+    layout : neural-network sizes of the controller (default: NNLayout()).
     """
     desc = urdf.read(urdf_path, tip)
     name = _c_name(name or desc.name)
@@ -46,11 +48,17 @@ def generate(
         R_ref = np.array(prims["pose"](np.asarray(q_ref, dtype=float))[1])
     R_ref = _rotation(R_ref)
     terms = opspace.build(prims, desc.params, R_ref)
+    model = {t.name: t.function("") for t in terms}
+    layout = layout or controller.NNLayout(n=len(desc.joints))
+    terms += controller.build(prims, model["fk"], model["J"], layout)
+    terms += baselines.build(model, n=len(desc.joints))
     meta = {
         "urdf_sha256": desc.sha256,
         "tip": desc.tip,
         "joints": list(desc.joints),
         "R_ref": [float(v) for v in R_ref.ravel()],
+        "nn_layout": layout.as_dict(),
+        "tune_names": list(controller.TUNE_NAMES),
         "joint_params": {k: [float(v) for v in getattr(desc.params, k)] for k in
                          ("armature", "viscous", "coulomb", "stiction", "stribeck")},
     }

@@ -27,7 +27,7 @@ from pathlib import Path
 
 import casadi as ca
 
-from nnosc.codegen.opspace import Term
+from nnosc.codegen.term import Term
 
 CG_OPTIONS = {"with_header": False, "verbose": False}
 
@@ -53,13 +53,18 @@ def _void_unused(src: str) -> str:
     return "".join(out)
 
 
-def jacobians(f: ca.Function, name: str) -> list[ca.Function]:
-    """f's Jacobian w.r.t. each input: outputs d<out>_d<in> = d vec(out) / d in."""
+def jacobians(f: ca.Function, name: str, only: tuple[str, ...] | None = None) -> list[ca.Function]:
+    """f's Jacobian w.r.t. each input (or those named in ``only``).
+
+    Outputs d<out>_d<in> = d vec(out) / d in, one per output of f.
+    """
     sx_in = f.sx_in()
     sx_out = f.call(sx_in)
     result = []
     for i, arg in enumerate(sx_in):
         in_name = f.name_in(i)
+        if only is not None and in_name not in only:
+            continue
         outs = [ca.densify(ca.jacobian(ca.vec(o), arg)) for o in sx_out]
         out_names = [f"d{f.name_out(k)}_d{in_name}" for k in range(f.n_out())]
         result.append(ca.Function(f"{name}_jac_{in_name}", sx_in, outs, f.name_in(), out_names))
@@ -112,7 +117,8 @@ def emit(robot: str, terms: list[Term], out_dir: str | Path, meta: dict) -> Path
         for term in terms:
             f = term.function(prefix)
             fam = [(f, term.doc, term.units)]
-            for jf in jacobians(f, f.name()):
+            jac_inputs = [n for n, _ in term.inputs if term.jac is None or n in term.jac]
+            for jf in jacobians(f, f.name(), term.jac):
                 in_name = jf.name().rsplit("_jac_", 1)[1]
                 fam.append((jf, f"Jacobian of {f.name()} w.r.t. {in_name}", _jac_units(term, in_name)))
             cg = ca.CodeGenerator(f.name() + ".c", CG_OPTIONS)
@@ -120,7 +126,9 @@ def emit(robot: str, terms: list[Term], out_dir: str | Path, meta: dict) -> Path
                 cg.add(fn)
             src = cg.dump()
             (stage / f"{f.name()}.c").write_text(_void_unused(src))
-            functions += [_info(fn, doc, units) for fn, doc, units in fam]
+            infos = [_info(fn, doc, units) for fn, doc, units in fam]
+            infos[0]["jacobians"] = jac_inputs
+            functions += infos
         manifest = {"robot": robot, "prefix": prefix, **meta, "functions": functions}
         (stage / "manifest.json").write_text(json.dumps(manifest, indent=1, sort_keys=True) + "\n")
         (stage / f"{robot}.h").write_text(header(manifest))

@@ -27,32 +27,11 @@ so that B(q, y) z = B(q, z) y and Mdot - 2B is skew-symmetric.
 
 from __future__ import annotations
 
-import dataclasses
-
 import casadi as ca
 import numpy as np
 
+from nnosc.codegen.term import Term
 from nnosc.codegen.urdf import JointParams
-
-
-@dataclasses.dataclass(frozen=True)
-class Term:
-    """One function to emit: its symbolic inputs and outputs, with docs."""
-
-    name: str
-    inputs: tuple[tuple[str, ca.SX], ...]
-    outputs: tuple[tuple[str, ca.SX], ...]
-    doc: str
-    units: dict[str, str]
-
-    def function(self, prefix: str) -> ca.Function:
-        return ca.Function(
-            prefix + self.name,
-            [s for _, s in self.inputs],
-            [ca.densify(e) for _, e in self.outputs],
-            [n for n, _ in self.inputs],
-            [n for n, _ in self.outputs],
-        )
 
 
 def euler_zyx(R: ca.SX) -> ca.SX:

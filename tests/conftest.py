@@ -44,7 +44,7 @@ def ur5(tmp_path_factory):
     """A second arm, generated from example-robot-data's UR5 URDF."""
     out = tmp_path_factory.mktemp("gen")
     folder = codegen.generate(UR5_URDF, "tool0", out, name="ur5")
-    return nnosc.load(folder)
+    return nnosc.load(folder, flags=("-std=c99", "-O1", "-fPIC"))
 
 
 def rng(seed: int = 0) -> np.random.Generator:

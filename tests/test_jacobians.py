@@ -11,15 +11,24 @@ H = 1e-6
 
 
 def _inputs(puma, info, gen):
+    q0 = np.array([0.3, 0.9, -2.6, 0.4, 0.7, -0.2]) + gen.uniform(-0.2, 0.2, 6)
+    x0 = puma.fk(q0)
     args = []
     for a in info["inputs"]:
-        if a["name"] == "q":
-            args.append(np.array([0.3, 0.9, -2.6, 0.4, 0.7, -0.2]) + gen.uniform(-0.2, 0.2, 6))
-        elif a["name"] in ("qd", "xd"):
+        name, size = a["name"], a["shape"][0]
+        if name in ("q", "q_m"):
+            args.append(q0.copy())
+        elif name in ("qd", "xd", "xd_est"):
             # |qd_i| >= 0.3 keeps the differences off the sgn() kink of (6).
             args.append(gen.choice([-1.0, 1.0], 6) * gen.uniform(0.3, 1.0, 6))
+        elif name in ("obs", "ref"):
+            args.append(np.concatenate([x0 + gen.normal(0, 0.02, 6), gen.normal(0, 0.3, 12)]))
+        elif name in ("gain", "tune"):
+            args.append(gen.uniform(0.5, 5.0, size))
+        elif name == "w":
+            args.append(gen.normal(0.0, 0.3, size))
         else:
-            args.append(gen.normal(0.0, 10.0, 6))
+            args.append(gen.normal(0.0, 10.0, size))
     return args
 
 
@@ -30,8 +39,9 @@ def _base_names(puma):
 def test_every_function_has_jacobians(puma):
     for name in _base_names(puma):
         info = puma._fns[name].info
-        for a in info["inputs"]:
-            assert f"{name}_jac_{a['name']}" in puma.functions
+        assert info["jacobians"], name
+        for a in info["jacobians"]:
+            assert f"{name}_jac_{a}" in puma.functions
 
 
 @pytest.mark.parametrize("seed", [0, 1])
@@ -42,6 +52,8 @@ def test_jacobians_match_finite_differences(puma, seed):
         info = puma._fns[name].info
         args = _inputs(puma, info, gen)
         for i, a in enumerate(info["inputs"]):
+            if a["name"] not in info["jacobians"]:
+                continue
             jac = puma.call(f"{name}_jac_{a['name']}", *args)
             jac = jac if isinstance(jac, tuple) else (jac,)
             fd_cols = []

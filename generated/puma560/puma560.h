@@ -37,8 +37,8 @@ extern "C" {
 #endif
 
 #define PUMA560_NQ 6
-#define PUMA560_SZ_ARG_MAX 3
-#define PUMA560_SZ_RES_MAX 2
+#define PUMA560_SZ_ARG_MAX 6
+#define PUMA560_SZ_RES_MAX 5
 #define PUMA560_SZ_IW_MAX 0
 #define PUMA560_SZ_W_MAX 1930
 
@@ -873,6 +873,254 @@ casadi_int puma560_fx_basic_jac_qd_n_in(void);
 casadi_int puma560_fx_basic_jac_qd_n_out(void);
 const casadi_int *puma560_fx_basic_jac_qd_sparsity_in(casadi_int i);
 const casadi_int *puma560_fx_basic_jac_qd_sparsity_out(casadi_int i);
+
+/* puma560_nn_observer: observer (28)-(29) and integral of e: d/dt (xhat, z, int e)
+ *   in  0 q_m          [6]      rad
+ *   in  1 obs          [18]     m, m/s, m s
+ *   in  2 ref          [18]     m, m/s, m/s^2
+ *   in  3 gain         [30]     1/s, 1/s^2, 1/s, 1/s, N s/m
+ *   out 0 obs_dot      [18]     m/s, m/s^2, m
+ */
+#define PUMA560_NN_OBSERVER_SZ_ARG 4
+#define PUMA560_NN_OBSERVER_SZ_RES 1
+#define PUMA560_NN_OBSERVER_SZ_IW 0
+#define PUMA560_NN_OBSERVER_SZ_W 53
+int puma560_nn_observer(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+int puma560_nn_observer_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+casadi_int puma560_nn_observer_n_in(void);
+casadi_int puma560_nn_observer_n_out(void);
+const casadi_int *puma560_nn_observer_sparsity_in(casadi_int i);
+const casadi_int *puma560_nn_observer_sparsity_out(casadi_int i);
+
+/* puma560_nn_observer_jac_obs: Jacobian of puma560_nn_observer w.r.t. obs
+ *   in  0 q_m          [6]      rad
+ *   in  1 obs          [18]     m, m/s, m s
+ *   in  2 ref          [18]     m, m/s, m/s^2
+ *   in  3 gain         [30]     1/s, 1/s^2, 1/s, 1/s, N s/m
+ *   out 0 dobs_dot_dobs [18x18]  (m/s, m/s^2, m) / (m, m/s, m s)
+ */
+#define PUMA560_NN_OBSERVER_JAC_OBS_SZ_ARG 4
+#define PUMA560_NN_OBSERVER_JAC_OBS_SZ_RES 1
+#define PUMA560_NN_OBSERVER_JAC_OBS_SZ_IW 0
+#define PUMA560_NN_OBSERVER_JAC_OBS_SZ_W 10
+int puma560_nn_observer_jac_obs(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+int puma560_nn_observer_jac_obs_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+casadi_int puma560_nn_observer_jac_obs_n_in(void);
+casadi_int puma560_nn_observer_jac_obs_n_out(void);
+const casadi_int *puma560_nn_observer_jac_obs_sparsity_in(casadi_int i);
+const casadi_int *puma560_nn_observer_jac_obs_sparsity_out(casadi_int i);
+
+/* puma560_nn_control: control law (17), tau = J_a^T F; s = r1 + r2 (23)
+ *   in  0 q_m          [6]      rad
+ *   in  1 obs          [18]     m, m/s, m s
+ *   in  2 w            [1240]   1
+ *   in  3 ref          [18]     m, m/s, m/s^2
+ *   in  4 gain         [30]     1/s, 1/s^2, 1/s, 1/s, N s/m
+ *   out 0 tau          [6]      N m
+ *   out 1 F            [6]      N, N m
+ *   out 2 s            [6]      m/s, rad/s
+ *   out 3 x            [6]      m, rad
+ *   out 4 xhat_dot     [6]      m/s, rad/s
+ */
+#define PUMA560_NN_CONTROL_SZ_ARG 5
+#define PUMA560_NN_CONTROL_SZ_RES 5
+#define PUMA560_NN_CONTROL_SZ_IW 0
+#define PUMA560_NN_CONTROL_SZ_W 170
+int puma560_nn_control(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+int puma560_nn_control_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+casadi_int puma560_nn_control_n_in(void);
+casadi_int puma560_nn_control_n_out(void);
+const casadi_int *puma560_nn_control_sparsity_in(casadi_int i);
+const casadi_int *puma560_nn_control_sparsity_out(casadi_int i);
+
+/* puma560_nn_control_jac_obs: Jacobian of puma560_nn_control w.r.t. obs
+ *   in  0 q_m          [6]      rad
+ *   in  1 obs          [18]     m, m/s, m s
+ *   in  2 w            [1240]   1
+ *   in  3 ref          [18]     m, m/s, m/s^2
+ *   in  4 gain         [30]     1/s, 1/s^2, 1/s, 1/s, N s/m
+ *   out 0 dtau_dobs    [6x18]   (N m) / (m, m/s, m s)
+ *   out 1 dF_dobs      [6x18]   (N, N m) / (m, m/s, m s)
+ *   out 2 ds_dobs      [6x18]   (m/s, rad/s) / (m, m/s, m s)
+ *   out 3 dx_dobs      [6x18]   (m, rad) / (m, m/s, m s)
+ *   out 4 dxhat_dot_dobs [6x18]   (m/s, rad/s) / (m, m/s, m s)
+ */
+#define PUMA560_NN_CONTROL_JAC_OBS_SZ_ARG 5
+#define PUMA560_NN_CONTROL_JAC_OBS_SZ_RES 5
+#define PUMA560_NN_CONTROL_JAC_OBS_SZ_IW 0
+#define PUMA560_NN_CONTROL_JAC_OBS_SZ_W 1209
+int puma560_nn_control_jac_obs(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+int puma560_nn_control_jac_obs_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+casadi_int puma560_nn_control_jac_obs_n_in(void);
+casadi_int puma560_nn_control_jac_obs_n_out(void);
+const casadi_int *puma560_nn_control_jac_obs_sparsity_in(casadi_int i);
+const casadi_int *puma560_nn_control_jac_obs_sparsity_out(casadi_int i);
+
+/* puma560_nn_control_jac_w: Jacobian of puma560_nn_control w.r.t. w
+ *   in  0 q_m          [6]      rad
+ *   in  1 obs          [18]     m, m/s, m s
+ *   in  2 w            [1240]   1
+ *   in  3 ref          [18]     m, m/s, m/s^2
+ *   in  4 gain         [30]     1/s, 1/s^2, 1/s, 1/s, N s/m
+ *   out 0 dtau_dw      [6x1240] (N m) / (1)
+ *   out 1 dF_dw        [6x1240] (N, N m) / (1)
+ *   out 2 ds_dw        [6x1240] (m/s, rad/s) / (1)
+ *   out 3 dx_dw        [6x1240] (m, rad) / (1)
+ *   out 4 dxhat_dot_dw [6x1240] (m/s, rad/s) / (1)
+ */
+#define PUMA560_NN_CONTROL_JAC_W_SZ_ARG 5
+#define PUMA560_NN_CONTROL_JAC_W_SZ_RES 5
+#define PUMA560_NN_CONTROL_JAC_W_SZ_IW 0
+#define PUMA560_NN_CONTROL_JAC_W_SZ_W 981
+int puma560_nn_control_jac_w(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+int puma560_nn_control_jac_w_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+casadi_int puma560_nn_control_jac_w_n_in(void);
+casadi_int puma560_nn_control_jac_w_n_out(void);
+const casadi_int *puma560_nn_control_jac_w_sparsity_in(casadi_int i);
+const casadi_int *puma560_nn_control_jac_w_sparsity_out(casadi_int i);
+
+/* puma560_nn_tuning: tuning laws (52)-(59): d/dt of the weight estimates
+ *   in  0 q_m          [6]      rad
+ *   in  1 obs          [18]     m, m/s, m s
+ *   in  2 w            [1240]   1
+ *   in  3 ref          [18]     m, m/s, m/s^2
+ *   in  4 gain         [30]     1/s, 1/s^2, 1/s, 1/s, N s/m
+ *   in  5 tune         [9]      1
+ *   out 0 w_dot        [1240]   1/s
+ */
+#define PUMA560_NN_TUNING_SZ_ARG 6
+#define PUMA560_NN_TUNING_SZ_RES 1
+#define PUMA560_NN_TUNING_SZ_IW 0
+#define PUMA560_NN_TUNING_SZ_W 570
+int puma560_nn_tuning(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+int puma560_nn_tuning_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+casadi_int puma560_nn_tuning_n_in(void);
+casadi_int puma560_nn_tuning_n_out(void);
+const casadi_int *puma560_nn_tuning_sparsity_in(casadi_int i);
+const casadi_int *puma560_nn_tuning_sparsity_out(casadi_int i);
+
+/* puma560_nn_tuning_jac_obs: Jacobian of puma560_nn_tuning w.r.t. obs
+ *   in  0 q_m          [6]      rad
+ *   in  1 obs          [18]     m, m/s, m s
+ *   in  2 w            [1240]   1
+ *   in  3 ref          [18]     m, m/s, m/s^2
+ *   in  4 gain         [30]     1/s, 1/s^2, 1/s, 1/s, N s/m
+ *   in  5 tune         [9]      1
+ *   out 0 dw_dot_dobs  [1240x18] (1/s) / (m, m/s, m s)
+ */
+#define PUMA560_NN_TUNING_JAC_OBS_SZ_ARG 6
+#define PUMA560_NN_TUNING_JAC_OBS_SZ_RES 1
+#define PUMA560_NN_TUNING_JAC_OBS_SZ_IW 0
+#define PUMA560_NN_TUNING_JAC_OBS_SZ_W 1692
+int puma560_nn_tuning_jac_obs(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+int puma560_nn_tuning_jac_obs_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+casadi_int puma560_nn_tuning_jac_obs_n_in(void);
+casadi_int puma560_nn_tuning_jac_obs_n_out(void);
+const casadi_int *puma560_nn_tuning_jac_obs_sparsity_in(casadi_int i);
+const casadi_int *puma560_nn_tuning_jac_obs_sparsity_out(casadi_int i);
+
+/* puma560_id_control: operational-space inverse dynamics (Khatib 1987), no friction compensation; gain = (K_P, K_D, K_I)
+ *   in  0 q_m          [6]      rad
+ *   in  1 xd_est       [6]      m/s, rad/s
+ *   in  2 int_e        [6]      m s, rad s
+ *   in  3 ref          [18]     m, m/s, m/s^2
+ *   in  4 gain         [18]     1/s^2, 1/s, 1/s^3
+ *   out 0 tau          [6]      N m
+ *   out 1 F            [6]      N, N m
+ *   out 2 x            [6]      m, rad
+ */
+#define PUMA560_ID_CONTROL_SZ_ARG 5
+#define PUMA560_ID_CONTROL_SZ_RES 3
+#define PUMA560_ID_CONTROL_SZ_IW 0
+#define PUMA560_ID_CONTROL_SZ_W 597
+int puma560_id_control(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+int puma560_id_control_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+casadi_int puma560_id_control_n_in(void);
+casadi_int puma560_id_control_n_out(void);
+const casadi_int *puma560_id_control_sparsity_in(casadi_int i);
+const casadi_int *puma560_id_control_sparsity_out(casadi_int i);
+
+/* puma560_id_control_jac_xd_est: Jacobian of puma560_id_control w.r.t. xd_est
+ *   in  0 q_m          [6]      rad
+ *   in  1 xd_est       [6]      m/s, rad/s
+ *   in  2 int_e        [6]      m s, rad s
+ *   in  3 ref          [18]     m, m/s, m/s^2
+ *   in  4 gain         [18]     1/s^2, 1/s, 1/s^3
+ *   out 0 dtau_dxd_est [6x6]    (N m) / (m/s, rad/s)
+ *   out 1 dF_dxd_est   [6x6]    (N, N m) / (m/s, rad/s)
+ *   out 2 dx_dxd_est   [6x6]    (m, rad) / (m/s, rad/s)
+ */
+#define PUMA560_ID_CONTROL_JAC_XD_EST_SZ_ARG 5
+#define PUMA560_ID_CONTROL_JAC_XD_EST_SZ_RES 3
+#define PUMA560_ID_CONTROL_JAC_XD_EST_SZ_IW 0
+#define PUMA560_ID_CONTROL_JAC_XD_EST_SZ_W 947
+int puma560_id_control_jac_xd_est(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+int puma560_id_control_jac_xd_est_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+casadi_int puma560_id_control_jac_xd_est_n_in(void);
+casadi_int puma560_id_control_jac_xd_est_n_out(void);
+const casadi_int *puma560_id_control_jac_xd_est_sparsity_in(casadi_int i);
+const casadi_int *puma560_id_control_jac_xd_est_sparsity_out(casadi_int i);
+
+/* puma560_id_control_jac_int_e: Jacobian of puma560_id_control w.r.t. int_e
+ *   in  0 q_m          [6]      rad
+ *   in  1 xd_est       [6]      m/s, rad/s
+ *   in  2 int_e        [6]      m s, rad s
+ *   in  3 ref          [18]     m, m/s, m/s^2
+ *   in  4 gain         [18]     1/s^2, 1/s, 1/s^3
+ *   out 0 dtau_dint_e  [6x6]    (N m) / (m s, rad s)
+ *   out 1 dF_dint_e    [6x6]    (N, N m) / (m s, rad s)
+ *   out 2 dx_dint_e    [6x6]    (m, rad) / (m s, rad s)
+ */
+#define PUMA560_ID_CONTROL_JAC_INT_E_SZ_ARG 5
+#define PUMA560_ID_CONTROL_JAC_INT_E_SZ_RES 3
+#define PUMA560_ID_CONTROL_JAC_INT_E_SZ_IW 0
+#define PUMA560_ID_CONTROL_JAC_INT_E_SZ_W 209
+int puma560_id_control_jac_int_e(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+int puma560_id_control_jac_int_e_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+casadi_int puma560_id_control_jac_int_e_n_in(void);
+casadi_int puma560_id_control_jac_int_e_n_out(void);
+const casadi_int *puma560_id_control_jac_int_e_sparsity_in(casadi_int i);
+const casadi_int *puma560_id_control_jac_int_e_sparsity_out(casadi_int i);
+
+/* puma560_pd_control: PD plus gravity compensation; gain = (K_P, K_D)
+ *   in  0 q_m          [6]      rad
+ *   in  1 xd_est       [6]      m/s, rad/s
+ *   in  2 ref          [18]     m, m/s, m/s^2
+ *   in  3 gain         [12]     N/m, N s/m
+ *   out 0 tau          [6]      N m
+ *   out 1 F            [6]      N, N m
+ *   out 2 x            [6]      m, rad
+ */
+#define PUMA560_PD_CONTROL_SZ_ARG 4
+#define PUMA560_PD_CONTROL_SZ_RES 3
+#define PUMA560_PD_CONTROL_SZ_IW 0
+#define PUMA560_PD_CONTROL_SZ_W 141
+int puma560_pd_control(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+int puma560_pd_control_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+casadi_int puma560_pd_control_n_in(void);
+casadi_int puma560_pd_control_n_out(void);
+const casadi_int *puma560_pd_control_sparsity_in(casadi_int i);
+const casadi_int *puma560_pd_control_sparsity_out(casadi_int i);
+
+/* puma560_pd_control_jac_xd_est: Jacobian of puma560_pd_control w.r.t. xd_est
+ *   in  0 q_m          [6]      rad
+ *   in  1 xd_est       [6]      m/s, rad/s
+ *   in  2 ref          [18]     m, m/s, m/s^2
+ *   in  3 gain         [12]     N/m, N s/m
+ *   out 0 dtau_dxd_est [6x6]    (N m) / (m/s, rad/s)
+ *   out 1 dF_dxd_est   [6x6]    (N, N m) / (m/s, rad/s)
+ *   out 2 dx_dxd_est   [6x6]    (m, rad) / (m/s, rad/s)
+ */
+#define PUMA560_PD_CONTROL_JAC_XD_EST_SZ_ARG 4
+#define PUMA560_PD_CONTROL_JAC_XD_EST_SZ_RES 3
+#define PUMA560_PD_CONTROL_JAC_XD_EST_SZ_IW 0
+#define PUMA560_PD_CONTROL_JAC_XD_EST_SZ_W 84
+int puma560_pd_control_jac_xd_est(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+int puma560_pd_control_jac_xd_est_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+casadi_int puma560_pd_control_jac_xd_est_n_in(void);
+casadi_int puma560_pd_control_jac_xd_est_n_out(void);
+const casadi_int *puma560_pd_control_jac_xd_est_sparsity_in(casadi_int i);
+const casadi_int *puma560_pd_control_jac_xd_est_sparsity_out(casadi_int i);
 
 #ifdef __cplusplus
 }
