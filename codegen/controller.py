@@ -10,7 +10,8 @@ gain           (Lambda_1 [1/s], Lambda_i [1/s^2], Lambda_2 [1/s], I_D [1/s],
                K_v [N s/m, N m s/rad]), 5n
 obs            observer state (xhat, z, integral of e), 3n
 w              network weights, layout :class:`NNLayout`
-tune           (F_M, G_M, F_B, G_B, F_g, G_g, F_f, G_f, kappa), 9 scalars
+tune           (F_M, F_B, F_g, F_f) [n each: rate of the outputs of row i],
+               (G_M, G_B, G_g, G_f, kappa) [scalars], 4n + 5
 =============  ===========================================================
 
 Equations, with the errata of NOTES section 3:
@@ -27,7 +28,7 @@ Equations, with the errata of NOTES section 3:
   f_x: z = (1, q, qhat') with qhat' = J_a^-1 xhat'.
 * (17) F = K_v s + M_x^ xdd_r + B_x^ xd_r + g_x^ + f_x^;  tau = J_a^T F.
 * (52)-(59), integrated as estimates (W_tilde' = -W_hat'):
-  W_M,ij' = F_M (sigma_M s_i xdd_r,j - kappa W_M,ij),
+  W_M,ij' = F_M,i (sigma_M s_i xdd_r,j - kappa W_M,ij),
   V_M' = G_M (z_M (sigma_M' o sum_ij W_M,ij s_i xdd_r,j)^T - kappa V_M), and
   likewise B_x with xd_r in place of xdd_r, g_x and f_x without the j factor.
 """
@@ -41,7 +42,8 @@ import casadi as ca
 from nnosc.codegen.term import Term
 
 ACTIVATIONS = ("sigmoid", "tanh")
-TUNE_NAMES = ("F_M", "G_M", "F_B", "G_B", "F_g", "G_g", "F_f", "G_f", "kappa")
+# Output-layer rates per output row i (n each), then first-layer rates and kappa.
+TUNE_NAMES = ("F_M", "F_B", "F_g", "F_f", "G_M", "G_B", "G_g", "G_f", "kappa")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -110,9 +112,10 @@ def _tune(W, V, z, sig, dsig, g_out, F, G, kappa):
     """One network's tuning laws (52)-(59) as estimate derivatives.
 
     g_out is the gradient of s^T y w.r.t. the output y: vec(s a^T) for a
-    matrix network driven by the vector a, s for a vector network.
+    matrix network driven by the vector a, s for a vector network. F holds
+    one rate per output (the diagonal F_ij of the paper), G is a scalar.
     """
-    W_dot = F * (sig @ g_out.T - kappa * W)  # (52), (54), (56), (58)
+    W_dot = (sig @ g_out.T - kappa * W) @ ca.diag(F)  # (52), (54), (56), (58)
     back = dsig * (W @ g_out)  # sigma' o sum_i W_i g_i
     V_dot = G * (z @ back.T - kappa * V)  # (53), (55), (57), (59)
     return W_dot, V_dot
@@ -166,7 +169,7 @@ def build(prims: dict[str, ca.Function], fk: ca.Function, J: ca.Function, layout
     ref = ca.SX.sym("ref", 3 * n)
     gain = ca.SX.sym("gain", 5 * n)
     w = ca.SX.sym("w", layout.size())
-    tune = ca.SX.sym("tune", len(TUNE_NAMES))
+    tune = ca.SX.sym("tune", 4 * n + 5)
 
     x = fk(q)
     Ja = J(q)
@@ -186,7 +189,10 @@ def build(prims: dict[str, ca.Function], fk: ca.Function, J: ca.Function, layout
     F = kv * sg.s + M_hat @ sg.xdd_r + B_hat @ sg.xd_r + out["g"] + out["f"]  # (17)
     tau = Ja.T @ F
 
-    T = dict(zip(TUNE_NAMES, ca.vertsplit(tune)))
+    T = {name: tune[i * n:(i + 1) * n] for i, name in enumerate(TUNE_NAMES[:4])}
+    T.update({name: tune[4 * n + i] for i, name in enumerate(TUNE_NAMES[4:])})
+    for tag in "MB":  # matrix outputs (i, j) at i + n j take row i's rate
+        T[f"F_{tag}"] = ca.repmat(T[f"F_{tag}"], n, 1)
     grads = {"M": ca.vec(sg.s @ sg.xdd_r.T), "B": ca.vec(sg.s @ sg.xd_r.T), "g": sg.s, "f": sg.s}
     w_dot = []
     for tag in "MBgf":

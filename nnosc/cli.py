@@ -58,6 +58,66 @@ def _cmd_generate(args: argparse.Namespace) -> int:
     return 0
 
 
+def _load_experiment(args):
+    import nnosc
+    from nnosc.runtime import config
+
+    overrides = {}
+    if getattr(args, "periods", None) is not None:
+        overrides["trajectory"] = {"periods": args.periods}
+    cfg = config.load(args.config, overrides)
+    return nnosc.load(args.robot or cfg["robot"]["name"]), cfg
+
+
+def _cmd_simulate(args: argparse.Namespace) -> int:
+    import json
+
+    from nnosc.runtime import experiment
+    from nnosc.runtime.sim import SimulationError
+
+    robot, cfg = _load_experiment(args)
+    try:
+        log, facts = experiment.run(robot, cfg, args.controller, seconds=args.duration)
+    except SimulationError as exc:
+        if args.log:
+            _save_log(args.log, exc.log)
+            raise NnoscError(f"{exc} (log up to then in {args.log})") from None
+        raise
+    m = experiment.metrics(log, cfg, args.controller)
+    m["path"] = facts
+    if args.log:
+        _save_log(args.log, log)
+    if args.json:
+        print(json.dumps(m, sort_keys=True))
+    else:
+        print(f"{args.controller}: {m['duration_s']:.1f} s simulated")
+        for key in ("peak_error_mm", "rms_error_mm"):
+            print(f"  {key:<14} " + "  ".join(f"{a}={v:.3f}" for a, v in m[key].items()))
+        print(f"  saturated {100 * m['saturated_fraction']:.2f} %, weight norm max {m['weight_norm_max']:.3g}")
+    return 0
+
+
+def _save_log(path: Path, log: dict) -> None:
+    import numpy as np
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    np.savez_compressed(path, **{k: v for k, v in log.items() if isinstance(v, np.ndarray)})
+
+
+def _cmd_paper(args: argparse.Namespace) -> int:
+    from nnosc.runtime import paper
+
+    robot, cfg = _load_experiment(args)
+    results = paper.run_all(robot, cfg, progress=not args.no_progress)
+    print(paper.table(results))
+    facts = results["nn"][2]
+    print(f"path: cond(J_a) {facts['cond_min']:.1f}..{facts['cond_max']:.1f}, M_m {facts['M_m']:.4f}, "
+          f"(51) margin {facts['gain_margin_51']:.1f} 1/s")
+    for p in paper.write(results, cfg, args.out):
+        print(f"wrote {p}")
+    return 0
+
+
 def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="nnosc", description=__doc__)
     sub = ap.add_subparsers(dest="command", required=True)
@@ -72,6 +132,28 @@ def parser() -> argparse.ArgumentParser:
     ref.add_argument("--ref-q", type=_floats(6), metavar="Q1,...,Q6",
                      help="joint configuration [rad] whose tip orientation is the reference")
     gen.set_defaults(run=_cmd_generate)
+
+    simc = sub.add_parser("simulate", help="run one controller on the paper's circle")
+    simc.add_argument("--controller", choices=("nn", "id", "pd"), default="nn")
+    simc.add_argument("--duration", type=float, help="simulated time [s] (default: ramp + periods)")
+    simc.add_argument("--periods", type=int, help="full-speed periods after the ramp")
+    simc.add_argument("--config", type=Path, help="TOML config (default: the shipped paper.toml)")
+    simc.add_argument("--robot", help="generated robot name or folder (default: from the config)")
+    simc.add_argument("--log", type=Path, help="write the log (NPZ) here, also on failure")
+    simc.add_argument("--json", action="store_true", help="print one JSON object")
+    simc.set_defaults(run=_cmd_simulate)
+
+    pap = sub.add_parser("paper", help="the paper's experiment: Table 1, Figures 1-2, logs")
+    pap.add_argument("--config", type=Path, help="TOML config (default: the shipped paper.toml)")
+    pap.add_argument("--robot", help="generated robot name or folder (default: from the config)")
+    pap.add_argument("--periods", type=int, help="full-speed periods after the ramp")
+    pap.add_argument("--out", type=Path, default=Path("results"), help="output folder (default: ./results)")
+    pap.add_argument("--no-progress", action="store_true", help="no progress bar")
+    pap.set_defaults(run=_cmd_paper)
+
+    from nnosc.verify import report
+
+    report.add_parser(sub)
     return ap
 
 

@@ -61,11 +61,18 @@ def shared_library(folder: str | Path, flags: tuple[str, ...] = DEFAULT_FLAGS, j
     if lib.is_file():
         return lib
     lib.parent.mkdir(parents=True, exist_ok=True)
+    headers = sorted(folder.glob("*.h"))
     work = Path(tempfile.mkdtemp(prefix="build-", dir=lib.parent))
     try:
         def compile_one(src: Path) -> Path:
-            obj = work / (src.stem + ".o")
-            _run([cc, *flags, "-c", str(src), "-o", str(obj)])
+            # Objects are cached one by one, so a regeneration that changes a
+            # few files recompiles only those.
+            obj = cache_dir() / "obj" / f"{src.stem}-{_key([src], headers, cc, tuple(flags))}.o"
+            if not obj.is_file():
+                obj.parent.mkdir(parents=True, exist_ok=True)
+                tmp_obj = work / (src.stem + ".o")
+                _run([cc, *flags, "-c", str(src), "-o", str(tmp_obj)])
+                os.replace(tmp_obj, obj)
             return obj
 
         with ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:

@@ -39,7 +39,8 @@ def controller(x, J, q, obs, w, ref, gain, tune, layout):
     qhat_dot = np.linalg.solve(J, xhat_dot)
     blk = split(w, layout)
     inputs = {"M": np.r_[1.0, q], "B": np.r_[1.0, q, xd_0], "g": np.r_[1.0, q], "f": np.r_[1.0, q, qhat_dot]}
-    F_M, G_M, F_B, G_B, F_g, G_g, F_f, G_f, kappa = tune
+    F_M, F_B, F_g, F_f = (tune[i * n:(i + 1) * n] for i in range(4))
+    G_M, G_B, G_g, G_f, kappa = tune[4 * n:]
     rates = {"M": (F_M, G_M), "B": (F_B, G_B), "g": (F_g, G_g), "f": (F_f, G_f)}
     F = kv * s
     w_dot = []
@@ -57,7 +58,7 @@ def controller(x, J, q, obs, w, ref, gain, tune, layout):
                 for j in range(n):
                     col = i + n * j
                     Y[i, j] = W[:, col] @ sig  # (36)
-                    Wd[:, col] = Fr * (sig * s[i] * a[j] - kappa * W[:, col])  # (52), (54)
+                    Wd[:, col] = Fr[i] * (sig * s[i] * a[j] - kappa * W[:, col])  # (52), (54)
                     back += W[:, col] * s[i] * a[j]
             F = F + Y @ a
         else:
@@ -65,7 +66,7 @@ def controller(x, J, q, obs, w, ref, gain, tune, layout):
             Wd = np.zeros_like(W)
             back = np.zeros(k)
             for i in range(n):
-                Wd[:, i] = Fr * (sig * s[i] - kappa * W[:, i])  # (56), (58)
+                Wd[:, i] = Fr[i] * (sig * s[i] - kappa * W[:, i])  # (56), (58)
                 back += W[:, i] * s[i]
             F = F + y
         Vd = np.zeros_like(V)

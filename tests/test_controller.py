@@ -20,7 +20,7 @@ def _random_case(puma, gen):
     w = gen.normal(0.0, 0.5, layout["size"])
     ref = np.concatenate([x + gen.normal(0, 0.02, 6), gen.normal(0, 0.3, 6), gen.normal(0, 1.0, 6)])
     gain = gen.uniform(1.0, 30.0, 30)
-    tune = gen.uniform(0.1, 10.0, 9)
+    tune = gen.uniform(0.1, 10.0, 29)
     return q, obs, w, ref, gain, tune
 
 

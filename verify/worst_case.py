@@ -19,6 +19,11 @@ variable bounds, and the smooth constraints
     log cond_2(J_a(q)) <= log cond_max,   pitch(q)^2 <= (pi/2 - margin)^2,
 
 with d sigma_i/dq_k = u_i^T (dJ_a/dq_k) v_i from the SVD J_a = U S V^T.
+IPOPT gets both bounds tightened by 1e-3 so that its solution (feasible
+only to a tolerance) still lies in the region. The objectives grow steeply
+toward the cond(J_a) bound, where IPOPT may stop at an infeasible point;
+the search then backs off along the segment from the start to that point,
+by bisection, to the last admissible point.
 
 Eigenvalue extremes (7) use the Rayleigh quotient: min / max over (q, z) of
 z^T M_x(q) z subject to z^T z = 1. B_x,M (15) is the max over (q, xd, u, w)
@@ -153,7 +158,8 @@ def _solve(fun, jac, x0, lbx, ubx, lbg, ubg, max_iter):
     opts = {
         "ipopt.print_level": 0, "print_time": False, "ipopt.sb": "yes",
         "ipopt.hessian_approximation": "limited-memory", "ipopt.max_iter": max_iter,
-        "ipopt.tol": 1e-10, "ipopt.acceptable_tol": 1e-6,
+        "ipopt.tol": 1e-8, "ipopt.acceptable_tol": 1e-5, "ipopt.mu_strategy": "adaptive",
+        "ipopt.bound_push": 1e-6, "ipopt.bound_frac": 1e-6,
     }
     solver = ca.nlpsol("nnosc_verify", "ipopt", {"x": x, "f": fg[0], "g": fg[1:]}, opts)
     sol = solver(x0=x0, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
@@ -192,18 +198,30 @@ def _search(objective, q0s, extra0s, lower, upper, n_extra, unit_blocks, m, d, c
     lbx = np.concatenate([lower, -big * np.ones(n_extra)])
     ubx = np.concatenate([upper, big * np.ones(n_extra)])
     lbg = np.concatenate([[-np.inf, -np.inf], np.zeros(nb)])
-    ubg = np.zeros(2 + nb)
+    ubg = np.concatenate([[-1e-3, -1e-3], np.zeros(nb)])  # region slightly tightened: IPOPT ends feasible
     best = (-np.inf, None, None)
     for q0, e0 in zip(q0s, extra0s):
-        x = _solve(fun, jac, np.concatenate([q0, e0]), lbx, ubx, lbg, ubg, max_iter)
-        q = np.clip(x[:n], lower, upper)
-        for cand in (q, q0):  # the start is feasible: the result is never worse than the samples
-            if not sampling.admissible(m.J_a, m.fk, cand, cond_max * (1 + 1e-9), pitch_margin * (1 - 1e-9)):
-                continue
-            val = figure(cand, x[n:])
+        x0 = np.concatenate([q0, e0])
+        x = _solve(fun, jac, x0, lbx, ubx, lbg, ubg, max_iter)
+        q_end = np.clip(x[:n], lower, upper)
+        t = _back_off(lambda q: sampling.admissible(m.J_a, m.fk, q, cond_max, pitch_margin), q0, q_end)
+        for tc in {t, 0.0}:  # the start is admissible: never worse than the samples
+            q, e = q0 + tc * (q_end - q0), e0 + tc * (x[n:] - e0)
+            val = figure(q, e)
             if val > best[0]:
-                best = (val, cand, x[n:])
+                best = (val, q, e)
     return best
+
+
+def _back_off(ok, q0, q1, steps: int = 30) -> float:
+    """Largest t in [0, 1] found by bisection with q0 + t (q1 - q0) admissible (q0 is)."""
+    if ok(q1):
+        return 1.0
+    lo, hi = 0.0, 1.0
+    for _ in range(steps):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if ok(q0 + mid * (q1 - q0)) else (lo, mid)
+    return lo
 
 
 def _unit(v):
@@ -216,42 +234,43 @@ def _top(values, k):
 
 def eig_extreme(m: Model, d: Derivs, qs, lower, upper, sense: str, starts: int = 3,
                 cond_max: float = sampling.COND_MAX, pitch_margin: float = sampling.PITCH_MARGIN,
-                max_iter: int = 60) -> dict:
+                max_iter: int = 100) -> dict:
     r"""Worst M_m (``sense="min"``) or M_M (``"max"``) of (7) over the admissible region.
 
-    Rayleigh quotient: min (max) z^T M_x(q) z over (q, z), z^T z = 1;
-    d/dq_k = (z kron z) . d vec(M_x)/dq_k, d/dz = 2 M_x z. Started from the
-    ``starts`` samples with the smallest (largest) eigenvalue. ``value`` is
-    lambda_min or lambda_max of M_x at the configuration found.
+    Minimizes lambda_min(M_x(q)) (maximizes lambda_max) over q. For a simple
+    eigenvalue with unit eigenvector v the gradient is the Rayleigh quotient's,
+    d lambda/dq_k = v^T (dM_x/dq_k) v = (v kron v) . d vec(M_x)/dq_k; this
+    form (v eliminated) is better conditioned for IPOPT than carrying z with
+    z^T z = 1 as extra variables. Started from the ``starts`` samples with the
+    smallest (largest) eigenvalue. ``value`` is lambda_min or lambda_max of
+    M_x at the configuration found.
     """
     sign = 1.0 if sense == "min" else -1.0
-    ev = [np.linalg.eigh(m.Mx(q)) for q in qs]
-    key = [-w[0] if sense == "min" else w[-1] for w, _ in ev]
+    k = 0 if sense == "min" else -1
+    key = [-sign * np.linalg.eigvalsh(m.Mx(q))[k] for q in qs]
     idx = _top(key, starts)
-    z0s = [ev[i][1][:, 0 if sense == "min" else -1] for i in idx]
-    n = len(lower)
 
-    def objective(q, z):
-        Mx = m.Mx(q)
-        return sign * z @ Mx @ z, sign * np.kron(z, z) @ m.Mx_jac_q(q), sign * 2.0 * Mx @ z
+    def objective(q, e):
+        w, V = np.linalg.eigh(m.Mx(q))
+        v = V[:, k]
+        return sign * w[k], sign * np.kron(v, v) @ m.Mx_jac_q(q), np.zeros(0)
 
-    def figure(q, z):
-        w = np.linalg.eigvalsh(m.Mx(q))
-        return -w[0] if sense == "min" else w[-1]
+    def figure(q, e):
+        return -sign * np.linalg.eigvalsh(m.Mx(q))[k]
 
-    val, q, _ = _search(objective, [qs[i] for i in idx], z0s, lower, upper, n, [(0, n)], m, d,
+    val, q, _ = _search(objective, [qs[i] for i in idx], [np.zeros(0)] * len(idx), lower, upper, 0, [], m, d,
                         cond_max, pitch_margin, figure, max_iter)
     label = "M_m" if sense == "min" else "M_M"
-    value = -val if sense == "min" else val
+    value = -sign * val
     passed = value > 0 if sense == "min" else np.isfinite(value)
     return result(f"worst_{label}[{m.name}]", passed, value, 0.0 if sense == "min" else None,
                   f"{label} of (7) by IPOPT from {starts} starts, cond(J_a) <= {cond_max:g}",
-                  sample_value=(-key[idx[0]] if sense == "min" else key[idx[0]]), q=q)
+                  sample_value=-sign * key[idx[0]], q=q)
 
 
 def bx_norm_max(m: Model, d: Derivs, qs, xds, lower, upper, starts: int = 3,
                 cond_max: float = sampling.COND_MAX, pitch_margin: float = sampling.PITCH_MARGIN,
-                max_iter: int = 60) -> dict:
+                max_iter: int = 100) -> dict:
     r"""Worst B_x,M of (15): max ||B_x(q, xd)||_2 over unit xd, admissible q.
 
     max u^T B_x(q, xd) w over (q, xd, u, w), all three unit vectors; B_x is
@@ -288,7 +307,7 @@ def bx_norm_max(m: Model, d: Derivs, qs, xds, lower, upper, starts: int = 3,
 
 def gx_norm_max(m: Model, d: Derivs, qs, lower, upper, starts: int = 3,
                 cond_max: float = sampling.COND_MAX, pitch_margin: float = sampling.PITCH_MARGIN,
-                max_iter: int = 60) -> dict:
+                max_iter: int = 100) -> dict:
     r"""Worst g_M of (13): max ||g_x(q)|| over the admissible region.
 
     Minimizes -||g_x||^2, gradient -2 (dg_x/dq)^T g_x.

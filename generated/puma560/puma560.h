@@ -985,7 +985,7 @@ const casadi_int *puma560_nn_control_jac_w_sparsity_out(casadi_int i);
  *   in  2 w            [1240]   1
  *   in  3 ref          [18]     m, m/s, m/s^2
  *   in  4 gain         [30]     1/s, 1/s^2, 1/s, 1/s, N s/m
- *   in  5 tune         [9]      1
+ *   in  5 tune         [29]     1
  *   out 0 w_dot        [1240]   1/s
  */
 #define PUMA560_NN_TUNING_SZ_ARG 6
@@ -1005,13 +1005,13 @@ const casadi_int *puma560_nn_tuning_sparsity_out(casadi_int i);
  *   in  2 w            [1240]   1
  *   in  3 ref          [18]     m, m/s, m/s^2
  *   in  4 gain         [30]     1/s, 1/s^2, 1/s, 1/s, N s/m
- *   in  5 tune         [9]      1
+ *   in  5 tune         [29]     1
  *   out 0 dw_dot_dobs  [1240x18] (1/s) / (m, m/s, m s)
  */
 #define PUMA560_NN_TUNING_JAC_OBS_SZ_ARG 6
 #define PUMA560_NN_TUNING_JAC_OBS_SZ_RES 1
 #define PUMA560_NN_TUNING_JAC_OBS_SZ_IW 0
-#define PUMA560_NN_TUNING_JAC_OBS_SZ_W 1692
+#define PUMA560_NN_TUNING_JAC_OBS_SZ_W 1712
 int puma560_nn_tuning_jac_obs(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
 int puma560_nn_tuning_jac_obs_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
 casadi_int puma560_nn_tuning_jac_obs_n_in(void);

@@ -1,0 +1,149 @@
+"""Closed-loop simulations in the C core: the paper's comparison, shortened."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from nnosc.runtime import config, experiment
+from nnosc.runtime.config import ConfigError
+from nnosc.runtime.experiment import GainError, PathError
+from nnosc.runtime.sim import SimulationError, Simulator
+
+
+@pytest.fixture(scope="module")
+def sim(puma):
+    return Simulator(puma)
+
+
+def _peak(m):
+    return max(m["peak_error_mm"].values())
+
+
+@pytest.fixture(scope="module")
+def short_runs(puma, sim):
+    cfg = config.load(overrides={"trajectory": {"periods": 3}})
+    out = {}
+    for c in ("id", "pd", "nn"):
+        log, facts = experiment.run(puma, cfg, c, simulator=sim)
+        out[c] = (log, experiment.metrics(log, cfg, c), facts)
+    return out
+
+
+def test_pd_error_several_times_inverse_dynamics(short_runs):
+    assert _peak(short_runs["pd"][1]) > 3.0 * _peak(short_runs["id"][1])
+
+
+def test_nn_beats_pd_without_a_model(short_runs):
+    assert _peak(short_runs["nn"][1]) < _peak(short_runs["pd"][1])
+
+
+def test_runs_are_finite_and_unsaturated_for_model_based(short_runs):
+    for c, (log, m, _) in short_runs.items():
+        assert np.all(np.isfinite(log["q"])), c
+    assert short_runs["id"][1]["saturated_fraction"] == 0.0
+    assert short_runs["pd"][1]["saturated_fraction"] == 0.0
+
+
+def test_path_is_well_conditioned(short_runs):
+    facts = short_runs["nn"][2]
+    assert facts["cond_max"] < 20.0 and facts["gain_margin_51"] > 0.0
+
+
+def test_nn_starts_from_zero_output_weights(short_runs):
+    log = short_runs["nn"][0]
+    assert np.all(log["w_norm"][0, 0::2] == 0.0)  # W_M, W_B, W_g, W_f
+    assert np.all(log["w_norm"][-1, 0::2] > 0.0)
+
+
+def test_nn_weights_stay_bounded(puma, sim):
+    cfg = config.load(overrides={"trajectory": {"periods": 20}})
+    log, _ = experiment.run(puma, cfg, "nn", simulator=sim)
+    wn = log["w_norm"].max(axis=1)
+    half = len(wn) // 2
+    # No blow-up, and no drift: the second half grows by less than 50 %.
+    assert np.all(np.isfinite(wn)) and wn.max() < 100.0
+    assert wn[half:].max() < 1.5 * wn[:half].max()
+
+
+def test_same_config_same_log(puma, sim):
+    cfg = config.load(overrides={"trajectory": {"periods": 1}})
+    a, _ = experiment.run(puma, cfg, "nn", simulator=sim)
+    b, _ = experiment.run(puma, cfg, "nn", simulator=sim)
+    for key in ("q", "tau", "w_norm", "x_est"):
+        assert np.array_equal(a[key], b[key]), key
+
+
+def test_observer_error_converges(short_runs):
+    log = short_runs["nn"][0]
+    xt = np.abs(log["x"][:, :3] - log["x_est"][:, :3]).max(axis=1)
+    assert xt[-1000:].max() < 1e-3  # m, last second
+
+
+def test_nonfinite_reports_time_and_keeps_log(puma, sim):
+    huge = [1e300] * 6
+    cfg = config.load(overrides={"trajectory": {"periods": 1}, "nn": {"F_g": huge}})
+    with pytest.raises(SimulationError, match=r"NaN or inf .* at t = ") as info:
+        experiment.run(puma, cfg, "nn", simulator=sim)
+    assert info.value.log["t"].size > 0 and np.all(np.isfinite(info.value.log["tau"]))
+
+
+def test_gain_condition_51_enforced(puma, sim):
+    cfg = config.load(overrides={"nn": {"i_d": [50.0] * 6}})
+    with pytest.raises(GainError, match=r"\(51\)"):
+        experiment.run(puma, cfg, "nn", simulator=sim)
+
+
+def test_path_outside_workspace(puma, sim):
+    cfg = config.load(overrides={"trajectory": {"radius": 2.0}})
+    with pytest.raises(PathError, match="workspace|singularity"):
+        experiment.run(puma, cfg, "pd", simulator=sim)
+
+
+@pytest.mark.parametrize("over, message", [
+    ({"gains": {"k_v": [80.0, 80.0, -1.0, 2.0, 2.0, 2.0]}}, "k_v must be positive"),
+    ({"gains": {"lambda_1": [1.0, 2.0]}}, "lambda_1 must have 6 entries"),
+    ({"nn": {"kappa": -0.1}}, "kappa must be non-negative"),
+    ({"trajectory": {"periods": 0}}, "periods must be a positive integer"),
+])
+def test_bad_config_named(over, message):
+    with pytest.raises(ConfigError, match=message):
+        config.load(overrides=over)
+
+
+def test_simulate_cli_json():
+    proc = subprocess.run([sys.executable, "-m", "nnosc.cli", "simulate", "--controller", "pd", "--duration", "1.0",
+                           "--json"], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    out = json.loads(proc.stdout)
+    for key in ("controller", "peak_error_mm", "rms_error_mm", "weight_norm_max", "weight_norm_final",
+                "saturated_fraction"):
+        assert key in out
+    assert set(out["peak_error_mm"]) == {"x", "y", "z"}
+
+
+def test_simulate_cli_bad_config(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("[gains\n")
+    proc = subprocess.run([sys.executable, "-m", "nnosc.cli", "simulate", "--config", str(bad)],
+                          capture_output=True, text=True)
+    assert proc.returncode != 0
+    assert proc.stderr.strip().startswith("nnosc: error: malformed config")
+
+
+@pytest.mark.parametrize("cc", ["gcc", "clang"])
+def test_core_compiles_strictly(cc, tmp_path):
+    import shutil
+
+    from nnosc.runtime.sim import CORE_DIR
+
+    if shutil.which(cc) is None:
+        pytest.skip(f"{cc} not installed")
+    cmd = [cc, "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-c", str(CORE_DIR / "nnosc_sim.c"),
+           "-o", str(tmp_path / "core.o")]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
