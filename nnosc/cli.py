@@ -79,10 +79,9 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     try:
         log, facts = experiment.run(robot, cfg, args.controller, seconds=args.duration)
     except SimulationError as exc:
-        if args.log:
-            _save_log(args.log, exc.log)
-            raise NnoscError(f"{exc} (log up to then in {args.log})") from None
-        raise
+        path = args.log or Path(f"nnosc-failed-{args.controller}.npz")
+        _save_log(path, exc.log or {})
+        raise NnoscError(f"{exc} (log up to then in {path})") from None
     m = experiment.metrics(log, cfg, args.controller)
     m["path"] = facts
     if args.log:
@@ -107,8 +106,15 @@ def _save_log(path: Path, log: dict) -> None:
 def _cmd_paper(args: argparse.Namespace) -> int:
     from nnosc.runtime import paper
 
+    from nnosc.runtime.sim import SimulationError
+
     robot, cfg = _load_experiment(args)
-    results = paper.run_all(robot, cfg, progress=not args.no_progress)
+    try:
+        results = paper.run_all(robot, cfg, progress=not args.no_progress)
+    except SimulationError as exc:
+        path = args.out / "failed.npz"
+        _save_log(path, exc.log or {})
+        raise NnoscError(f"{exc} (log up to then in {path})") from None
     print(paper.table(results))
     facts = results["nn"][2]
     print(f"path: cond(J_a) {facts['cond_min']:.1f}..{facts['cond_max']:.1f}, M_m {facts['M_m']:.4f}, "
@@ -139,7 +145,9 @@ def parser() -> argparse.ArgumentParser:
     simc.add_argument("--periods", type=int, help="full-speed periods after the ramp")
     simc.add_argument("--config", type=Path, help="TOML config (default: the shipped paper.toml)")
     simc.add_argument("--robot", help="generated robot name or folder (default: from the config)")
-    simc.add_argument("--log", type=Path, help="write the log (NPZ) here, also on failure")
+    simc.add_argument("--log", type=Path,
+                      help="write the log (NPZ) here; on failure it is written anyway, by default to "
+                           "./nnosc-failed-<controller>.npz")
     simc.add_argument("--json", action="store_true", help="print one JSON object")
     simc.set_defaults(run=_cmd_simulate)
 

@@ -82,13 +82,27 @@ def check_gain_condition(cfg: dict, M_m: float) -> float:
 
 
 def initial_weights(robot: Robot, cfg: dict) -> np.ndarray:
-    """W = 0 (no prior knowledge), V random (seeded): (35)-(37) start at zero output."""
+    """W = 0 (no prior knowledge), V random (seeded) with centred hidden units.
+
+    Every network's first input is the bias and the next n are q. The q rows
+    of V are drawn N(0, init_v_std^2) and the bias row set to -V_q^T q_c,
+    q_c the path's centre configuration, so each hidden unit starts at the
+    middle of its activation there instead of saturated by the offset of q.
+    The output of (35)-(37) starts at zero.
+    """
     layout = robot.manifest["nn_layout"]
+    n = layout["n"]
     rng = np.random.default_rng(int(cfg["nn"].get("seed", 0)))
     std = float(cfg["nn"]["init_v_std"])
+    q_c = np.asarray(cfg["trajectory"]["center_q"], float)
     parts = []
     for name, (r, c) in layout["blocks"]:
-        parts.append(np.zeros(r * c) if name.startswith("W_") else rng.normal(0.0, std, r * c))
+        if name.startswith("W_"):
+            parts.append(np.zeros(r * c))
+            continue
+        V = rng.normal(0.0, std, (r, c))
+        V[0] = -(q_c @ V[1:1 + n])
+        parts.append(V.ravel(order="F"))
     return np.concatenate(parts)
 
 

@@ -10,7 +10,7 @@ import numpy as np
 
 from nnosc.runtime import experiment
 from nnosc.runtime.robot import Robot
-from nnosc.runtime.sim import W_BLOCKS, Simulator
+from nnosc.runtime.sim import W_BLOCKS, SimulationError, Simulator
 
 LABELS = {"id": "Inverse dynamics", "pd": "PD + gravity", "nn": "NN with observer"}
 ORDER = ("id", "pd", "nn")
@@ -23,10 +23,14 @@ def run_all(robot: Robot, cfg: dict, progress: bool = True) -> dict:
     for c in ORDER:
         bar = _bar(c, progress)
         t0 = time.perf_counter()
-        log, facts = experiment.run(robot, cfg, c, simulator=sim, progress=bar)
+        try:
+            log, facts = experiment.run(robot, cfg, c, simulator=sim, progress=bar)
+        except SimulationError as exc:
+            raise SimulationError(f"{LABELS[c]}: {exc}", exc.log) from None
+        finally:
+            if hasattr(bar, "close"):
+                bar.close()
         wall = time.perf_counter() - t0
-        if hasattr(bar, "close"):
-            bar.close()
         out[c] = (log, experiment.metrics(log, cfg, c), facts, wall)
     return out
 

@@ -34,12 +34,16 @@ def short_runs(puma, sim):
     return out
 
 
-def test_pd_error_several_times_inverse_dynamics(short_runs):
-    assert _peak(short_runs["pd"][1]) > 3.0 * _peak(short_runs["id"][1])
+def test_pd_error_several_times_the_others(short_runs):
+    """Table 1's ordering: PD + gravity several times ID and the NN."""
+    pd = _peak(short_runs["pd"][1])
+    assert pd > 3.0 * _peak(short_runs["id"][1])
+    assert pd > 3.0 * _peak(short_runs["nn"][1])
 
 
-def test_nn_beats_pd_without_a_model(short_runs):
-    assert _peak(short_runs["nn"][1]) < _peak(short_runs["pd"][1])
+def test_nn_comparable_to_inverse_dynamics(short_runs):
+    """Without a model, within a factor 1.5 of ID's peak error after 3 periods."""
+    assert _peak(short_runs["nn"][1]) < 1.5 * _peak(short_runs["id"][1])
 
 
 def test_runs_are_finite_and_unsaturated_for_model_based(short_runs):
@@ -61,13 +65,14 @@ def test_nn_starts_from_zero_output_weights(short_runs):
 
 
 def test_nn_weights_stay_bounded(puma, sim):
-    cfg = config.load(overrides={"trajectory": {"periods": 20}})
+    cfg = config.load(overrides={"trajectory": {"periods": 100}})
     log, _ = experiment.run(puma, cfg, "nn", simulator=sim)
     wn = log["w_norm"].max(axis=1)
     half = len(wn) // 2
     # No blow-up, and no drift: the second half grows by less than 50 %.
     assert np.all(np.isfinite(wn)) and wn.max() < 100.0
     assert wn[half:].max() < 1.5 * wn[:half].max()
+    assert log["saturated"][half:].mean() < 0.01
 
 
 def test_same_config_same_log(puma, sim):
@@ -124,6 +129,21 @@ def test_simulate_cli_json():
                 "saturated_fraction"):
         assert key in out
     assert set(out["peak_error_mm"]) == {"x", "y", "z"}
+
+
+def test_simulate_cli_failure_keeps_log(tmp_path):
+    bad = tmp_path / "diverge.toml"
+    text = config.DEFAULT.read_text().replace("F_g = [5000.0", "F_g = [1e300")
+    assert text != config.DEFAULT.read_text()
+    bad.write_text(text)
+    proc = subprocess.run([sys.executable, "-m", "nnosc.cli", "simulate", "--config", str(bad), "--duration", "1"],
+                          capture_output=True, text=True, cwd=tmp_path)
+    assert proc.returncode != 0
+    line = proc.stderr.strip()
+    assert line.startswith("nnosc: error: NaN or inf") and "t = " in line and "q = " in line
+    saved = tmp_path / "nnosc-failed-nn.npz"
+    assert saved.is_file() and str(saved.name) in line
+    assert np.load(saved)["t"].size > 0
 
 
 def test_simulate_cli_bad_config(tmp_path):

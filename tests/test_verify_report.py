@@ -18,11 +18,12 @@ def results(puma):
 
 def test_run_outcomes(results):
     by = {r["name"]: r for r in results}
-    for name in ("property1_Mx_pd[analytic]", "property2_skew[analytic]", "property2_skew[basic]",
-                 "property7_analytic", "sympy_oracle", "observer_poles", "worst_M_m[analytic]"):
+    for name in ("property1_Mx_pd", "property2_skew", "property2_skew_basic",
+                 "property7_analytic", "sympy_oracle", "observer_poles", "worst_M_m",
+                 "gain_condition_51"):
         assert by[name]["passed"], name
     assert not by["property7_basic"]["passed"] and by["property7_basic"]["expected_to_fail"]
-    assert not by["property7_basic[searched]"]["passed"]
+    assert not by["property7_basic_searched"]["passed"]
     assert failing(results) == []
     assert all("seconds" in r for r in results)
 

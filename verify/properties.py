@@ -55,6 +55,11 @@ class Model:
         return (self.Mx_jac_q(q) @ qd).reshape((n, n), order="F")
 
 
+def check_name(base: str, m) -> str:
+    """Check name: the analytic formulation is the default, others get a suffix."""
+    return base if m.name == "analytic" else f"{base}_{m.name}"
+
+
 def model(robot, variant: str = "analytic") -> Model:
     """The :class:`Model` of a loaded robot (``nnosc.load``).
 
@@ -104,7 +109,7 @@ def property1_Mx_pd(m: Model, qs: Array, sym_tol: float = 1e-12) -> dict:
     i_max, M_M = _worst(hi)
     M_m, worst_asym = float(lo[i_min]), max(asym)
     return result(
-        f"property1_Mx_pd[{m.name}]", M_m > 0 and worst_asym <= sym_tol, M_m, 0.0,
+        check_name("property1_Mx_pd", m), M_m > 0 and worst_asym <= sym_tol, M_m, 0.0,
         f"M_m={M_m:.4g}, M_M={M_M:.4g} over {len(qs)} samples; max asymmetry {worst_asym:.2g}",
         M_m=M_m, M_M=M_M, asymmetry=worst_asym, q_min=qs[i_min], q_max=qs[i_max],
     )
@@ -128,7 +133,7 @@ def property2_skew(m: Model, qs: Array, qds: Array, tol: float = 1e-9) -> dict:
     res = [skew_residual(m, q, qd) for q, qd in zip(qs, qds)]
     i, worst = _worst(res)
     return result(
-        f"property2_skew[{m.name}]", worst < tol, worst, tol,
+        check_name("property2_skew", m), worst < tol, worst, tol,
         f"max ||S+S^T||/(||Mdot_x||+2||B_x||) over {len(res)} samples",
         q=qs[i], qd=qds[i],
     )
@@ -138,7 +143,7 @@ def property4_gx_bound(m: Model, qs: Array) -> dict:
     r"""Property 4: g_M = max_q ||g_x(q)|| (13) [N, N m mixed], Euclidean norm."""
     norms = [np.linalg.norm(m.gx(q)) for q in qs]
     i, g_M = _worst(norms)
-    return result(f"property4_gx_bound[{m.name}]", np.isfinite(g_M), g_M, None,
+    return result(check_name("property4_gx_bound", m), np.isfinite(g_M), g_M, None,
                   f"g_M = max ||g_x|| over {len(qs)} samples", q=qs[i])
 
 
@@ -163,7 +168,7 @@ def property6_Bx_bound(m: Model, qs: Array, xds: Array, tol: float = 1e-9) -> di
     i, B_M = _worst(ratios)
     worst_lin = max(lin)
     return result(
-        f"property6_Bx_bound[{m.name}]", worst_lin < tol, B_M, None,
+        check_name("property6_Bx_bound", m), worst_lin < tol, B_M, None,
         f"B_x,M = max ||B_x||_2/||xd|| over {len(ratios)} samples; linearity residual {worst_lin:.2g}",
         frobenius=max(frob), linearity=worst_lin, q=qs[i], xd=xds[i],
     )

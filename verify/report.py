@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from nnosc.verify import VerifyError, oracle, sampling, worst_case
+from nnosc.verify import VerifyError, gains, oracle, sampling, worst_case
 from nnosc.verify import observer as obs
 from nnosc.verify import properties as props
 from nnosc.verify.results import failing, result
@@ -60,7 +60,7 @@ def _is_puma(robot) -> bool:
 
 def run(robot="puma560", samples: int = DEFAULT_SAMPLES, optimize: bool = True, seed: int = 0,
         urdf=None, cond_max: float = sampling.COND_MAX, pitch_margin: float = sampling.PITCH_MARGIN,
-        observer_gains=None, oracle_samples: int = 50, starts: int = 3) -> list[dict]:
+        observer_gains=None, oracle_samples: int = 50, starts: int = 3, config=None) -> list[dict]:
     """Run all checks on a generated robot.
 
     Parameters
@@ -75,6 +75,9 @@ def run(robot="puma560", samples: int = DEFAULT_SAMPLES, optimize: bool = True, 
         experiment config's.
     oracle_samples : configurations compared with the sympy oracle.
     starts : IPOPT starts per worst-case search.
+    config : experiment config (dict or TOML path) for the observer gains and
+        the gain condition (51); default: the shipped paper config (the
+        condition is checked for the PUMA, or for any robot given a config).
     """
     import nnosc
 
@@ -117,13 +120,16 @@ def run(robot="puma560", samples: int = DEFAULT_SAMPLES, optimize: bool = True, 
         r = oracle.compare(rob, orc, qs[:k], qds[:k])
         r["seconds"] = time.perf_counter() - t0
         results.append(r)
-    if observer_gains is None:
-        from nnosc.runtime import config as config_mod
+    from nnosc.runtime import config as config_mod
 
-        cfg = config_mod.load()
+    cfg = config if isinstance(config, dict) else config_mod.load(config)
+    if observer_gains is None:
         observer_gains = (cfg["nn"]["i_d"][:n], cfg["nn"]["lambda_2"][:n])
     I_D, L2 = observer_gains
     _timed(results, obs.observer_poles, I_D, L2)
+    if _is_puma(rob) or config is not None:
+        p1 = next(r for r in results if r["name"].startswith("property1_Mx_pd"))
+        _timed(results, gains.gain_condition_51, rob, cfg, p1.get("M_m"))
     return results
 
 
@@ -160,20 +166,34 @@ def to_json(results: list[dict]) -> str:
 
 def _cmd_verify(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
-    gains = None
-    if args.config is not None:
-        from nnosc.runtime import config as config_mod
-
-        cfg = config_mod.load(args.config)
-        gains = (cfg["nn"]["i_d"], cfg["nn"]["lambda_2"])
     results = run(args.robot, samples=args.samples, optimize=not args.no_optimize, seed=args.seed, urdf=args.urdf,
-                  observer_gains=gains)
+                  config=args.config)
+    if args.plots is not None:
+        results.append(_observer_plot(args))
     if args.json:
         print(to_json(results))
     else:
         print(format_table(results))
         print(f"verification took {time.perf_counter() - t0:.1f} s")
     return 1 if failing(results) else 0
+
+
+def _observer_plot(args) -> dict:
+    """Frequency response of the observer as a velocity estimator vs backward
+    differencing, for joint 1's encoder quantum and the config's gains."""
+    from nnosc.runtime import config as config_mod
+
+    cfg = config_mod.load(args.config)
+    args.plots.mkdir(parents=True, exist_ok=True)
+    path = args.plots / "observer_frequency_response.png"
+    T = 1.0 / float(cfg["simulation"]["control_rate_hz"])
+    res = float(config_mod.encoder_resolution(cfg)[0]) or 1e-6
+    resp = obs.velocity_estimator_response(float(cfg["nn"]["i_d"][0]), float(cfg["nn"]["lambda_2"][0]), T, res,
+                                           plot=str(path))
+    return result("observer_frequency_response", True, resp["observer_rms"], None,
+                  f"velocity rms error at {resp['test_frequency']:.3g} rad/s: observer {resp['observer_rms']:.3g}, "
+                  f"backward difference {resp['diff_rms']:.3g} (quantum {res:.3g} rad, T = {T:g} s); plot {path}",
+                  diff_rms=resp["diff_rms"], plot=str(path))
 
 
 def add_parser(subparsers) -> argparse.ArgumentParser:
@@ -189,6 +209,7 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--no-optimize", action="store_true", help="skip the IPOPT worst-case searches")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     p.add_argument("--config", type=Path, help="experiment config for the observer gains (default: shipped)")
+    p.add_argument("--plots", type=Path, help="also write the observer's frequency-response plot into this folder")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     p.set_defaults(run=_cmd_verify)
     return p

@@ -45,7 +45,7 @@ import casadi as ca
 import numpy as np
 
 from nnosc.verify import sampling
-from nnosc.verify.properties import Model
+from nnosc.verify.properties import Model, check_name
 from nnosc.verify.results import result
 
 
@@ -263,7 +263,7 @@ def eig_extreme(m: Model, d: Derivs, qs, lower, upper, sense: str, starts: int =
     label = "M_m" if sense == "min" else "M_M"
     value = -sign * val
     passed = value > 0 if sense == "min" else np.isfinite(value)
-    return result(f"worst_{label}[{m.name}]", passed, value, 0.0 if sense == "min" else None,
+    return result(check_name(f"worst_{label}", m), passed, value, 0.0 if sense == "min" else None,
                   f"{label} of (7) by IPOPT from {starts} starts, cond(J_a) <= {cond_max:g}",
                   sample_value=-sign * key[idx[0]], q=q)
 
@@ -300,7 +300,7 @@ def bx_norm_max(m: Model, d: Derivs, qs, xds, lower, upper, starts: int = 3,
     blocks = [(0, n), (n, 2 * n), (2 * n, 3 * n)]
     val, q, e = _search(objective, [qs[i] for i in idx], e0s, lower, upper, 3 * n, blocks, m, d,
                         cond_max, pitch_margin, figure, max_iter)
-    return result(f"worst_Bx_M[{m.name}]", np.isfinite(val), val, None,
+    return result(check_name("worst_Bx_M", m), np.isfinite(val), val, None,
                   f"B_x,M of (15), spectral norm, by IPOPT from {starts} starts, cond(J_a) <= {cond_max:g}",
                   sample_value=ratios[idx[0]], q=q, xd=_unit(e[:n]))
 
@@ -324,7 +324,7 @@ def gx_norm_max(m: Model, d: Derivs, qs, lower, upper, starts: int = 3,
 
     val, q, _ = _search(objective, [qs[i] for i in idx], [np.zeros(0)] * len(idx), lower, upper, 0, [],
                         m, d, cond_max, pitch_margin, figure, max_iter)
-    return result(f"worst_g_M[{m.name}]", np.isfinite(val), val, None,
+    return result(check_name("worst_g_M", m), np.isfinite(val), val, None,
                   f"g_M of (13) by IPOPT from {starts} starts, cond(J_a) <= {cond_max:g}",
                   sample_value=norms[idx[0]], q=q)
 
@@ -375,6 +375,6 @@ def residual_max(check: dict, residual, m: Model, lower, upper, rng: np.random.G
 
     f, q = refine_max(lambda q: residual(m, q, *vs), np.asarray(check["q"]), ok, rng, iters=iters)
     out = dict(check)
-    out.update(name=check["name"] + "[searched]", value=float(f), sample_value=check["value"], q=q.tolist(),
+    out.update(name=check["name"] + "_searched", value=float(f), sample_value=check["value"], q=q.tolist(),
                passed=bool(f < check["bound"]), detail=check["detail"] + f"; then {iters} local search steps")
     return out
