@@ -39,8 +39,16 @@ def _cmd_generate(args: argparse.Namespace) -> int:
         R_ref = np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
                           [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
                           [-sp, cp * sr, cp * cr]])
+    from nnosc.codegen.controller import ACTIVATIONS, NNLayout
+
+    if args.activation not in ACTIVATIONS:
+        raise NnoscError(f"unknown activation '{args.activation}' (choose from {', '.join(ACTIVATIONS)})")
+    if any(k != int(k) or k < 1 for k in args.hidden):
+        raise NnoscError(f"hidden sizes must be positive integers: {args.hidden}")
+    hidden = tuple(int(k) for k in args.hidden)
+    layout = NNLayout(hidden=hidden, activation=args.activation)
     t0 = time.perf_counter()
-    folder = codegen.generate(urdf, tip, args.out, name=args.name, R_ref=R_ref, q_ref=args.ref_q)
+    folder = codegen.generate(urdf, tip, args.out, name=args.name, R_ref=R_ref, q_ref=args.ref_q, layout=layout)
     elapsed = time.perf_counter() - t0
     files = sorted(folder.iterdir())
     total = sum(f.stat().st_size for f in files)
@@ -137,6 +145,9 @@ def parser() -> argparse.ArgumentParser:
                      help="task reference orientation as roll, pitch, yaw [rad]")
     ref.add_argument("--ref-q", type=_floats(6), metavar="Q1,...,Q6",
                      help="joint configuration [rad] whose tip orientation is the reference")
+    gen.add_argument("--hidden", type=_floats(4), default=[10, 10, 10, 10], metavar="K_M,K_B,K_g,K_f",
+                     help="hidden-layer sizes of the M_x, B_x, g_x, f_x networks (default: 10 each)")
+    gen.add_argument("--activation", default="sigmoid", help="sigmoid or tanh (default: sigmoid)")
     gen.set_defaults(run=_cmd_generate)
 
     simc = sub.add_parser("simulate", help="run one controller on the paper's circle")

@@ -114,6 +114,18 @@ class Robot:
             raise ModelError(f"{self.name} has no generated function '{name}'") from None
         return f(*args)
 
+    def info(self, name: str) -> dict:
+        """Manifest entry of ``<prefix><name>``: inputs, outputs, work sizes."""
+        try:
+            return self._fns[name].info
+        except KeyError:
+            raise ModelError(f"{self.name} has no generated function '{name}'") from None
+
+    def address(self, name: str) -> int:
+        """Address of the C function ``<prefix><name>``, for C callers (the core)."""
+        self.info(name)
+        return ctypes.cast(getattr(self._lib, self._prefix + name), ctypes.c_void_p).value
+
     def fk(self, q):
         """Operational coordinates x = (p [m], roll, pitch, yaw [rad]), shape (6,)."""
         return self.call("fk", q)

@@ -116,13 +116,11 @@ class Simulator:
         self._r.nw = self.nw
         for i, (name, (r, c)) in enumerate(layout["blocks"]):
             self._r.w_block[i] = r * c
-        prefix = robot.manifest["prefix"]
-        infos = {f["name"][len(prefix):]: f for f in robot.manifest["functions"]}
         for field in _ROBOT_FNS:
             gen_name = "nn_observer_jac_obs" if field == "nn_observer_jac" else field
-            info = infos[gen_name]
+            info = robot.info(gen_name)
             fn = getattr(self._r, field)
-            fn.f = ctypes.cast(getattr(robot._lib, prefix + gen_name), ctypes.c_void_p)
+            fn.f = robot.address(gen_name)
             work = info["work"]
             fn.sz_arg, fn.sz_res, fn.sz_iw, fn.sz_w = work["sz_arg"], work["sz_res"], work["sz_iw"], work["sz_w"]
         self._work = np.zeros(self._core.nnosc_work_doubles(ctypes.byref(self._r)))

@@ -54,17 +54,16 @@ def harness() -> ctypes.CDLL:
 
 
 def time_call(h: ctypes.CDLL, robot, name: str, args: list[np.ndarray], reps: int) -> float:
-    f = robot._fns[name]
+    info = robot.info(name)
     ins = [np.asfortranarray(a, dtype=float) for a in args]
-    outs = [np.zeros(s) for s in f.out_shapes]
-    w = f.info["work"]
+    outs = [np.zeros(tuple(o["shape"])) for o in info["outputs"]]
+    w = info["work"]
     P = ctypes.POINTER(ctypes.c_double)
     arg = (P * w["sz_arg"])(*[a.ctypes.data_as(P) for a in ins])
     res = (P * w["sz_res"])(*[o.ctypes.data_as(P) for o in outs])
     iw = (ctypes.c_longlong * max(w["sz_iw"], 1))()
     wk = (ctypes.c_double * max(w["sz_w"], 1))()
-    fptr = ctypes.cast(getattr(robot._lib, f.name), ctypes.c_void_p)
-    return h.time_fn(fptr, arg, res, iw, wk, ctypes.c_long(reps))
+    return h.time_fn(ctypes.c_void_p(robot.address(name)), arg, res, iw, wk, ctypes.c_long(reps))
 
 
 def main() -> None:

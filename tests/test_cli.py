@@ -79,3 +79,20 @@ def test_generate_prints_what_it_emitted(tmp_path):
     assert "generated puma560" in proc.stdout and "puma560_Mx " in proc.stdout
     assert (tmp_path / "puma560" / "puma560.h").is_file()
     assert [p.name for p in tmp_path.iterdir()] == ["puma560"]  # no staging leftovers
+
+
+def test_bad_layout_is_one_line_error(tmp_path):
+    proc = run("generate", "--out", str(tmp_path), "--activation", "relu")
+    assert proc.returncode != 0 and "unknown activation 'relu'" in proc.stderr
+    assert list(tmp_path.iterdir()) == []
+    proc = run("generate", "--out", str(tmp_path), "--hidden", "10,0,10,10")
+    assert proc.returncode != 0 and "hidden sizes must be positive" in proc.stderr
+
+
+def test_hidden_sizes_reach_the_layout(tmp_path):
+    proc = run("generate", "--out", str(tmp_path), "--hidden", "4,3,2,5", "--activation", "tanh")
+    assert proc.returncode == 0, proc.stderr
+    import json
+
+    layout = json.loads((tmp_path / "puma560" / "manifest.json").read_text())["nn_layout"]
+    assert layout["hidden"] == [4, 3, 2, 5] and layout["activation"] == "tanh"

@@ -38,7 +38,7 @@ def _base_names(puma):
 
 def test_every_function_has_jacobians(puma):
     for name in _base_names(puma):
-        info = puma._fns[name].info
+        info = puma.info(name)
         assert info["jacobians"], name
         for a in info["jacobians"]:
             assert f"{name}_jac_{a}" in puma.functions
@@ -49,7 +49,7 @@ def test_jacobians_match_finite_differences(puma, seed):
     gen = rng(10 + seed)
     failures = []
     for name in _base_names(puma):
-        info = puma._fns[name].info
+        info = puma.info(name)
         args = _inputs(puma, info, gen)
         for i, a in enumerate(info["inputs"]):
             if a["name"] not in info["jacobians"]:

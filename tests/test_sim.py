@@ -109,6 +109,12 @@ def test_path_outside_workspace(puma, sim):
         experiment.run(puma, cfg, "pd", simulator=sim)
 
 
+def test_path_near_singularity(puma, sim):
+    cfg = config.load(overrides={"trajectory": {"cond_max": 5.0}})
+    with pytest.raises(PathError, match=r"singularity: cond\(J_a\) = "):
+        experiment.run(puma, cfg, "nn", simulator=sim)
+
+
 @pytest.mark.parametrize("over, message", [
     ({"gains": {"k_v": [80.0, 80.0, -1.0, 2.0, 2.0, 2.0]}}, "k_v must be positive"),
     ({"gains": {"lambda_1": [1.0, 2.0]}}, "lambda_1 must have 6 entries"),
