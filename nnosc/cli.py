@@ -70,9 +70,9 @@ def _load_experiment(args):
     import nnosc
     from nnosc.runtime import config
 
-    overrides = {}
+    overrides = config.parse_set(args.set or [])
     if getattr(args, "periods", None) is not None:
-        overrides["trajectory"] = {"periods": args.periods}
+        overrides.setdefault("trajectory", {})["periods"] = args.periods
     cfg = config.load(args.config, overrides)
     return nnosc.load(args.robot or cfg["robot"]["name"]), cfg
 
@@ -156,6 +156,8 @@ def parser() -> argparse.ArgumentParser:
     simc.add_argument("--periods", type=int, help="full-speed periods after the ramp")
     simc.add_argument("--config", type=Path, help="TOML config (default: the shipped paper.toml)")
     simc.add_argument("--robot", help="generated robot name or folder (default: from the config)")
+    simc.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",
+                      help="override a config value (TOML syntax), repeatable")
     simc.add_argument("--log", type=Path,
                       help="write the log (NPZ) here; on failure it is written anyway, by default to "
                            "./nnosc-failed-<controller>.npz")
@@ -166,6 +168,8 @@ def parser() -> argparse.ArgumentParser:
     pap.add_argument("--config", type=Path, help="TOML config (default: the shipped paper.toml)")
     pap.add_argument("--robot", help="generated robot name or folder (default: from the config)")
     pap.add_argument("--periods", type=int, help="full-speed periods after the ramp")
+    pap.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",
+                     help="override a config value (TOML syntax), repeatable")
     pap.add_argument("--out", type=Path, default=Path("results"), help="output folder (default: ./results)")
     pap.add_argument("--no-progress", action="store_true", help="no progress bar")
     pap.set_defaults(run=_cmd_paper)
@@ -183,6 +187,9 @@ def main(argv: list[str] | None = None) -> int:
     except NnoscError as exc:
         print(f"nnosc: error: {exc}", file=sys.stderr)
         return 1
+    except BrokenPipeError:  # output piped into a reader that stopped (head)
+        sys.stderr.close()
+        return 0
 
 
 if __name__ == "__main__":

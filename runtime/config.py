@@ -44,6 +44,26 @@ def load(path: str | Path | None = None, overrides: dict | None = None) -> dict:
     return cfg
 
 
+def parse_set(items: list[str]) -> dict:
+    """Overrides from ``section.key=value`` strings, values in TOML syntax.
+
+    >>> parse_set(["id.bandwidth=20", 'nn.F_M=[1, 1, 1, 0.01, 0.01, 0.01]'])
+    {'id': {'bandwidth': 20}, 'nn': {'F_M': [1, 1, 1, 0.01, 0.01, 0.01]}}
+    """
+    out: dict = {}
+    for item in items:
+        key, sep, raw = item.partition("=")
+        path = key.strip().split(".")
+        if not sep or len(path) != 2 or not all(path):
+            raise ConfigError(f"--set expects section.key=value, got '{item}'")
+        try:
+            value = tomllib.loads(f"v = {raw.strip()}")["v"]
+        except tomllib.TOMLDecodeError:
+            raise ConfigError(f"--set {key}: '{raw}' is not a TOML value (quote strings: '\"matched\"')") from None
+        out.setdefault(path[0], {})[path[1]] = value
+    return out
+
+
 def _merge(base: dict, over: dict) -> dict:
     out = copy.deepcopy(base)
     for k, v in over.items():
@@ -89,7 +109,8 @@ def validate(cfg: dict) -> None:
         _scalar(cfg, "nn", key)
     _scalar(cfg, "nn", "kappa", positive=False)
     _scalar(cfg, "nn", "init_v_std", positive=False)
-    _scalar(cfg, "id", "bandwidth")
+    if cfg.get("id", {}).get("bandwidth") != "matched":
+        _scalar(cfg, "id", "bandwidth")
     _scalar(cfg, "simulation", "control_rate_hz")
     _vec(cfg, "simulation", "torque_limit")
     _vec(cfg, "simulation", "gear_ratio", positive=False)
@@ -111,19 +132,33 @@ class Gains:
 
     nn: np.ndarray  # Lambda_1, Lambda_i, Lambda_2, I_D, K_v (30)
     tune: np.ndarray  # F_M F_B F_g F_f (6 each), G_M G_B G_g G_f kappa (29)
-    id: np.ndarray  # K_P, K_D, K_I (18), accelerations per unit error
+    id: np.ndarray | None  # K_P, K_D, K_I (18) per unit error; None if "matched" without M_x
     pd: np.ndarray  # K_P, K_D (12), forces per unit error
 
 
-def gains(cfg: dict) -> Gains:
-    """The three controllers' gains from the shared set."""
+def gains(cfg: dict, Mx_diag: np.ndarray | None = None) -> Gains:
+    """The three controllers' gains from the shared set.
+
+    Parameters
+    ----------
+    cfg : a validated config.
+    Mx_diag : (6,) mean diagonal of M_x along the path [kg, kg m^2]; needed
+        when ``[id] bandwidth = "matched"``: then ID's third pole sits at
+        K_v,i / M_x,ii, where the NN law (17) with an exact model puts the
+        decay of s (M_x sdot = -K_v s), so both share their error dynamics.
+    """
     g, nn = cfg["gains"], cfg["nn"]
     lam1, lami, kv = (np.asarray(g[k], float) for k in ("lambda_1", "lambda_i", "k_v"))
     lam2, i_d = np.asarray(nn["lambda_2"], float), np.asarray(nn["i_d"], float)
     tune = np.concatenate([np.asarray(nn[k], float) for k in ("F_M", "F_B", "F_g", "F_f")]
                           + [np.array([nn[k] for k in ("G_M", "G_B", "G_g", "G_f", "kappa")], float)])
-    bw = float(cfg["id"]["bandwidth"])
-    id_gain = np.concatenate([lam1 * bw + lami, lam1 + bw, lami * bw])
+    if cfg["id"]["bandwidth"] != "matched":
+        bw = float(cfg["id"]["bandwidth"])
+    elif Mx_diag is not None:
+        bw = kv / np.asarray(Mx_diag, float)
+    else:
+        bw = None  # ID gains need M_x along the path
+    id_gain = None if bw is None else np.concatenate([lam1 * bw + lami, lam1 + bw, lami * bw])
     pd_gain = np.concatenate([kv * lam1, kv])
     return Gains(np.concatenate([lam1, lami, lam2, i_d, kv]), tune, id_gain, pd_gain)
 

@@ -50,14 +50,15 @@ def reference(robot: Robot, cfg: dict, t: np.ndarray) -> np.ndarray:
 
 
 def check_path(robot: Robot, cfg: dict, ref: np.ndarray, h: float) -> dict:
-    """Follow the path by IK every 10 ms; return cond(J_a) and M_m along it.
+    """Follow the path by IK every 10 ms; return cond(J_a), M_m and the mean
+    diagonal of M_x along it.
 
     Raises PathError if a point has no solution or cond(J_a) > cond_max.
     """
     tr = cfg["trajectory"]
     every = max(1, int(round(0.01 / h)))
     q = np.asarray(tr["center_q"], float)
-    conds, m_min = [], np.inf
+    conds, m_min, diags = [], np.inf, []
     one_period = int(round((tr["ramp_time"] + tr["period"]) / h))
     for k in range(0, min(len(ref), one_period + 1), every):
         q = ik(robot, ref[k, :6], q)
@@ -66,8 +67,11 @@ def check_path(robot: Robot, cfg: dict, ref: np.ndarray, h: float) -> dict:
             raise PathError(f"path passes near a singularity: cond(J_a) = {c:.1f} > {tr['cond_max']} "
                             f"at t = {k * h:.3f} s, q = {np.round(q, 3).tolist()}")
         conds.append(c)
-        m_min = min(m_min, np.linalg.eigvalsh(robot.Mx(q)).min())
-    return {"cond_max": float(max(conds)), "cond_min": float(min(conds)), "M_m": float(m_min)}
+        Mx = robot.Mx(q)
+        m_min = min(m_min, np.linalg.eigvalsh(Mx).min())
+        diags.append(np.diag(Mx))
+    return {"cond_max": float(max(conds)), "cond_min": float(min(conds)), "M_m": float(m_min),
+            "Mx_diag_mean": np.mean(diags, axis=0).tolist()}
 
 
 def check_gain_condition(cfg: dict, M_m: float) -> float:
@@ -88,12 +92,16 @@ def initial_weights(robot: Robot, cfg: dict) -> np.ndarray:
     of V are drawn N(0, init_v_std^2) and the bias row set to -V_q^T q_c,
     q_c the path's centre configuration, so each hidden unit starts at the
     middle of its activation there instead of saturated by the offset of q.
+    Rows of velocity inputs (xd_0 for B_x, qhat_dot for f_x) are drawn with
+    ``init_v_std_velocity`` [s/m, s/rad]: a steep unit in velocity is what
+    lets f_x represent the Coulomb and Stribeck terms of (6).
     The output of (35)-(37) starts at zero.
     """
     layout = robot.manifest["nn_layout"]
     n = layout["n"]
     rng = np.random.default_rng(int(cfg["nn"].get("seed", 0)))
     std = float(cfg["nn"]["init_v_std"])
+    std_v = float(cfg["nn"].get("init_v_std_velocity", std))
     q_c = np.asarray(cfg["trajectory"]["center_q"], float)
     parts = []
     for name, (r, c) in layout["blocks"]:
@@ -101,6 +109,8 @@ def initial_weights(robot: Robot, cfg: dict) -> np.ndarray:
             parts.append(np.zeros(r * c))
             continue
         V = rng.normal(0.0, std, (r, c))
+        if r > 1 + n:  # B_x and f_x networks: velocity inputs after q
+            V[1 + n:] = rng.normal(0.0, std_v, (r - 1 - n, c))
         V[0] = -(q_c @ V[1:1 + n])
         parts.append(V.ravel(order="F"))
     return np.concatenate(parts)
@@ -117,7 +127,7 @@ def prepare(robot: Robot, cfg: dict, controller: str, seconds: float | None = No
     if controller == "nn":
         facts["gain_margin_51"] = check_gain_condition(cfg, facts["M_m"])
     q0 = ik(robot, ref[0, :6], np.asarray(cfg["trajectory"]["center_q"], float))
-    g = config_mod.gains(cfg)
+    g = config_mod.gains(cfg, facts["Mx_diag_mean"])
     setup = Setup(
         controller=controller, q0=q0, ref=ref, h=h, n_sub=int(sim["plant_substeps"]),
         tau_max=np.asarray(sim["torque_limit"], float), enc_res=config_mod.encoder_resolution(cfg),

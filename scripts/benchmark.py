@@ -78,7 +78,7 @@ def main() -> None:
     q = setup.q0
     obs = np.concatenate([robot.fk(q), np.zeros(12)])
     ref = setup.ref[0]
-    g = config.gains(cfg)
+    g = config.gains(cfg, experiment.check_path(robot, cfg, setup.ref, setup.h)["Mx_diag_mean"])
     w = setup.w0 + 0.01
     cases = {
         "fd": [q, np.full(6, 0.3), np.ones(6)],

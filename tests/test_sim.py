@@ -126,6 +126,22 @@ def test_bad_config_named(over, message):
         config.load(overrides=over)
 
 
+def test_matched_id_bandwidth_puts_ids_pole_at_kv_over_m(puma):
+    cfg = config.load(overrides={"id": {"bandwidth": "matched"}})
+    setup, facts = experiment.prepare(puma, cfg, "id", seconds=0.01)
+    kv = np.asarray(cfg["gains"]["k_v"])
+    lam1 = np.asarray(cfg["gains"]["lambda_1"])
+    bw = kv / np.asarray(facts["Mx_diag_mean"])
+    assert np.allclose(setup.gain_id[6:12], lam1 + bw)  # K_D = Lambda_1 + bw
+
+
+def test_set_overrides_parse_toml_values():
+    over = config.parse_set(["id.bandwidth=20", 'id.bandwidth="matched"', "nn.F_M=[1, 1, 1, 0.1, 0.1, 0.1]"])
+    assert over == {"id": {"bandwidth": "matched"}, "nn": {"F_M": [1, 1, 1, 0.1, 0.1, 0.1]}}
+    with pytest.raises(ConfigError, match="section.key=value"):
+        config.parse_set(["bandwidth=3"])
+
+
 def test_simulate_cli_json():
     proc = subprocess.run([sys.executable, "-m", "nnosc.cli", "simulate", "--controller", "pd", "--duration", "1.0",
                            "--json"], capture_output=True, text=True)
