@@ -41,9 +41,18 @@ def test_pd_error_several_times_the_others(short_runs):
     assert pd > 3.0 * _peak(short_runs["nn"][1])
 
 
-def test_nn_comparable_to_inverse_dynamics(short_runs):
-    """Without a model, within a factor 1.5 of ID's peak error after 3 periods."""
-    assert _peak(short_runs["nn"][1]) < 1.5 * _peak(short_runs["id"][1])
+def test_nn_at_most_inverse_dynamics(short_runs):
+    """Without a model, after 3 periods, no worse than ID on any axis (ID with
+    the shipped, matched gains; it has no friction compensation)."""
+    nn, idc = short_runs["nn"][1]["peak_error_mm"], short_runs["id"][1]["peak_error_mm"]
+    assert all(nn[a] <= idc[a] for a in "xyz"), (nn, idc)
+
+
+def test_stiffer_id_pole_reduces_id_error(puma, sim, short_runs):
+    """The comparison turns on ID's third pole: bw = 40 1/s beats the matched one."""
+    cfg = config.load(overrides={"trajectory": {"periods": 3}, "id": {"bandwidth": 40.0}})
+    log, _ = experiment.run(puma, cfg, "id", simulator=sim)
+    assert _peak(experiment.metrics(log, cfg, "id")) < 0.6 * _peak(short_runs["id"][1])
 
 
 def test_runs_are_finite_and_unsaturated_for_model_based(short_runs):
