@@ -167,8 +167,16 @@ def test_simulate_cli_failure_keeps_log(tmp_path):
     text = config.DEFAULT.read_text().replace("F_g = [5000.0", "F_g = [1e300")
     assert text != config.DEFAULT.read_text()
     bad.write_text(text)
+    import os
+    from pathlib import Path
+
+    import nnosc
+
+    # Run in tmp_path (where the log lands) with the same nnosc as this test.
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(
+        [str(Path(nnosc.__file__).resolve().parent.parent), os.environ.get("PYTHONPATH", "")]))
     proc = subprocess.run([sys.executable, "-m", "nnosc.cli", "simulate", "--config", str(bad), "--duration", "1"],
-                          capture_output=True, text=True, cwd=tmp_path)
+                          capture_output=True, text=True, cwd=tmp_path, env=env)
     assert proc.returncode != 0
     line = proc.stderr.strip()
     assert line.startswith("nnosc: error: NaN or inf") and "t = " in line and "q = " in line

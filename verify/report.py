@@ -24,7 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
-from nnosc.verify import VerifyError, gains, oracle, sampling, worst_case
+from nnosc.verify import VerifyError, gains, lyapunov, oracle, sampling, worst_case
 from nnosc.verify import observer as obs
 from nnosc.verify import properties as props
 from nnosc.verify.results import failing, result
@@ -75,9 +75,10 @@ def run(robot="puma560", samples: int = DEFAULT_SAMPLES, optimize: bool = True, 
         experiment config's.
     oracle_samples : configurations compared with the sympy oracle.
     starts : IPOPT starts per worst-case search.
-    config : experiment config (dict or TOML path) for the observer gains and
-        the gain condition (51); default: the shipped paper config (the
-        condition is checked for the PUMA, or for any robot given a config).
+    config : experiment config (dict or TOML path) for the observer gains,
+        the gain condition (51) and the Lyapunov check; default: the shipped
+        paper config (those two run for the PUMA, or for any robot given a
+        config).
     """
     import nnosc
 
@@ -130,6 +131,7 @@ def run(robot="puma560", samples: int = DEFAULT_SAMPLES, optimize: bool = True, 
     if _is_puma(rob) or config is not None:
         p1 = next(r for r in results if r["name"].startswith("property1_Mx_pd"))
         _timed(results, gains.gain_condition_51, rob, cfg, p1.get("M_m"))
+        _timed(results, lyapunov.lyapunov_decrease, rob, cfg, samples=min(samples, 200), seed=seed)
     return results
 
 
