@@ -3,11 +3,13 @@ terms and their emission. Nothing here imports the runtime or verification."""
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
 
 from nnosc.codegen import baselines, bridge, controller, emit, opspace, urdf
+from nnosc.errors import ModelError
 
 PUMA560_URDF = Path(__file__).parent / "robots" / "puma560" / "puma560.urdf"
 PUMA560_TIP = "flange"
@@ -50,7 +52,7 @@ def generate(
     terms = opspace.build(prims, desc.params, R_ref)
     model = {t.name: t.function("") for t in terms}
     layout = layout or controller.NNLayout(n=len(desc.joints))
-    terms += controller.build(prims, model["fk"], model["J"], layout)
+    terms += controller.build(model["fk"], model["J"], layout)
     terms += baselines.build(model, n=len(desc.joints))
     meta = {
         "urdf_sha256": desc.sha256,
@@ -66,8 +68,6 @@ def generate(
 
 
 def _rotation(R) -> np.ndarray:
-    from nnosc.errors import ModelError
-
     R = np.asarray(R, dtype=float)
     if R.shape != (3, 3) or not np.allclose(R.T @ R, np.eye(3), atol=1e-9) or np.linalg.det(R) < 0:
         raise ModelError("R_ref is not a 3x3 rotation matrix")
@@ -78,10 +78,6 @@ def _rotation(R) -> np.ndarray:
 
 def _c_name(name: str) -> str:
     """A valid lower-case C identifier from a robot name."""
-    import re
-
-    from nnosc.errors import ModelError
-
     c = re.sub(r"[^0-9a-zA-Z_]", "_", name).lower()
     if not c or c[0].isdigit():
         raise ModelError(f"robot name '{name}' cannot be made a C identifier; pass --name")

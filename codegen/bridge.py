@@ -88,9 +88,13 @@ def joint_space(urdf: str | Path, tip: str, armature: np.ndarray) -> dict[str, c
         env = dict(os.environ, LD_LIBRARY_PATH=_library_path())
         proc = subprocess.run(args, capture_output=True, text=True, env=env, check=False)
         if proc.returncode != 0:
+            # The bridge reports its own errors on one "error: " line; anything
+            # else (a crash, a missing library) is the bridge's failure.
             lines = [ln for ln in proc.stderr.splitlines() if ln.startswith("error: ")]
-            msg = lines[-1][len("error: "):] if lines else proc.stderr.strip().splitlines()[-1:]
-            raise ModelError(f"{msg}") if lines else BridgeError(f"nnosc-bridge failed: {msg}")
+            if lines:
+                raise ModelError(lines[-1][len("error: "):])
+            last = (proc.stderr.strip().splitlines() or [f"exit status {proc.returncode}"])[-1]
+            raise BridgeError(f"nnosc-bridge failed: {last}")
         return {name: ca.Function.load(str(tmp / f"{name}.casadi")) for name in PRIMITIVES}
     finally:
         shutil.rmtree(tmp, ignore_errors=True)

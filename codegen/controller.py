@@ -153,13 +153,11 @@ def signals(x: ca.SX, obs: ca.SX, ref: ca.SX, gain: ca.SX, n: int) -> Signals:
     return Signals(x, xhat_dot, xd_r, xdd_r, xd_0, s, e, ca.vertcat(xhat_dot, z_dot, e))
 
 
-def build(prims: dict[str, ca.Function], fk: ca.Function, J: ca.Function, layout: NNLayout) -> list[Term]:
+def build(fk: ca.Function, J: ca.Function, layout: NNLayout) -> list[Term]:
     """Controller terms for one robot.
 
     Parameters
     ----------
-    prims : joint-space Functions (``M``, ``g`` ... from the bridge); used by
-        the inverse-dynamics baseline through ``Mx``, ``Bx``, ``gx`` below.
     fk, J : the robot's operational coordinates x(q) and analytic Jacobian.
     layout : network sizes.
     """

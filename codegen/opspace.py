@@ -55,7 +55,7 @@ def christoffel_B(M: ca.SX, q: ca.SX, qd: ca.SX) -> ca.SX:
     return 0.5 * (Mdot + dMqd - dMqd.T)
 
 
-def _opspace(J, Jdot_of, M, B_of, g, tauf, q, xd, qd):
+def _opspace(J, Jdot_of, M, B_of, g, tauf, xd):
     """Mx (2), Bx (14), gx (4), fx (5) for one Jacobian variant."""
     n = J.shape[1]
     Jinv = ca.solve(J, ca.SX.eye(n))
@@ -102,8 +102,8 @@ def build(prims: dict[str, ca.Function], params: JointParams, R_ref: np.ndarray)
     def b_of(v):
         return ca.substitute(B, qd, v)
 
-    Mx, Bx, gx, fx = _opspace(J, jdot_a, M, b_of, g, tauf, q, xd, qd)
-    Mxb, Bxb, gxb, fxb = _opspace(Jb, jdot_b, M, b_of, g, tauf, q, xd, qd)
+    Mx, Bx, gx, fx = _opspace(J, jdot_a, M, b_of, g, tauf, xd)
+    Mxb, Bxb, gxb, fxb = _opspace(Jb, jdot_b, M, b_of, g, tauf, xd)
 
     rad, m = "rad (m for prismatic joints)", "m, rad"
     Q, QD = ("q", q), ("qd", qd)

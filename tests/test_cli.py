@@ -96,3 +96,14 @@ def test_hidden_sizes_reach_the_layout(tmp_path):
 
     layout = json.loads((tmp_path / "puma560" / "manifest.json").read_text())["nn_layout"]
     assert layout["hidden"] == [4, 3, 2, 5] and layout["activation"] == "tanh"
+
+
+@pytest.mark.parametrize("bridge, message", [("/nonexistent/nnosc-bridge", "nnosc-bridge not found"),
+                                             ("/bin/false", "nnosc-bridge failed: exit status 1")])
+def test_broken_bridge_is_one_line_error(bridge, message, tmp_path, monkeypatch):
+    monkeypatch.setenv("NNOSC_BRIDGE", bridge)
+    proc = run("generate", "--out", str(tmp_path))
+    assert proc.returncode != 0
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and message in lines[0], proc.stderr
+    assert list(tmp_path.iterdir()) == []
