@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from nnosc.codegen import baselines, bridge, controller, emit, opspace, urdf
+from nnosc.codegen import baselines, bridge, cmake, controller, embed, emit, opspace, urdf
 from nnosc.errors import ModelError
 
 PUMA560_URDF = Path(__file__).parent / "robots" / "puma560" / "puma560.urdf"
@@ -64,7 +64,17 @@ def generate(
         "joint_params": {k: [float(v) for v in getattr(desc.params, k)] for k in
                          ("armature", "viscous", "coulomb", "stiction", "stribeck")},
     }
-    return emit.emit(name, terms, out_dir, meta)
+    return emit.emit(name, terms, out_dir, meta, extras=_library)
+
+
+def _library(manifest: dict) -> tuple[dict, dict[str, str]]:
+    """The controller library and the CMake package, from the emitted functions."""
+    section = embed.manifest_section(manifest)
+    files = embed.sources(manifest)
+    from nnosc import __version__
+
+    files["CMakeLists.txt"] = cmake.cmakelists(manifest["robot"], section["libraries"], __version__)
+    return {"control": section}, files
 
 
 def _rotation(R) -> np.ndarray:

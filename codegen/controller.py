@@ -153,6 +153,22 @@ def signals(x: ca.SX, obs: ca.SX, ref: ca.SX, gain: ca.SX, n: int) -> Signals:
     return Signals(x, xhat_dot, xd_r, xdd_r, xd_0, s, e, ca.vertcat(xhat_dot, z_dot, e))
 
 
+def observer_step(sg: Signals, obs: ca.SX, h: ca.SX, inputs: ca.SX) -> ca.SX:
+    """The observer state one sample later: obs + h (I - h A)^-1 f(obs).
+
+    f = d/dt (xhat, z, int e) of (28)-(29) is affine in obs with A = df/dobs
+    depending on the gains only (checked here), so this linearly implicit
+    (Rosenbrock-Euler) step is backward Euler, stable for any I_D h. A is
+    2x2 block-diagonal per coordinate; the sparse symbolic solve expands to
+    a closed form, so no matrix is factored at run time. ``inputs``: the
+    measurement and reference symbols A must not depend on.
+    """
+    A = ca.jacobian(sg.obs_dot, obs)
+    if ca.depends_on(A, ca.vertcat(obs, inputs)):
+        raise ValueError("observer Jacobian depends on the state; the fused step needs an affine observer")
+    return obs + h * ca.solve(ca.SX.eye(obs.numel()) - h * A, sg.obs_dot)
+
+
 def build(fk: ca.Function, J: ca.Function, layout: NNLayout) -> list[Term]:
     """Controller terms for one robot.
 
@@ -201,7 +217,19 @@ def build(fk: ca.Function, J: ca.Function, layout: NNLayout) -> list[Term]:
 
     Q, OBS, REF, GAIN, W, TUNE = ("q_m", q), ("obs", obs), ("ref", ref), ("gain", gain), ("w", w), ("tune", tune)
     u_gain = "1/s, 1/s^2, 1/s, 1/s, N s/m"
+    h = ca.SX.sym("h")
+    obs_next = observer_step(sg, obs, h, ca.vertcat(q, ref))
     return [
+        Term("nn_signals", (Q, OBS, REF, GAIN, ("h", h)),
+             (("x", x), ("J", Ja), ("xhat_dot", sg.xhat_dot), ("xd_r", sg.xd_r), ("xdd_r", sg.xdd_r),
+              ("xd_0", sg.xd_0), ("s", sg.s), ("qhat_dot", qhat_dot), ("obs_next", obs_next)),
+             "front of the fused NN step: x, J_a, signals (18)-(23), qhat' = J_a^-1 xhat', "
+             "and the observer state one sample h later",
+             {"q_m": "rad", "obs": "m, m/s, m s", "ref": "m, m/s, m/s^2", "gain": u_gain, "h": "s",
+              "x": "m, rad", "J": "m/rad, 1", "xhat_dot": "m/s, rad/s", "xd_r": "m/s, rad/s",
+              "xdd_r": "m/s^2, rad/s^2", "xd_0": "m/s, rad/s", "s": "m/s, rad/s", "qhat_dot": "rad/s",
+              "obs_next": "m, m/s, m s"},
+             jac=()),
         Term("nn_observer", (Q, OBS, REF, GAIN), (("obs_dot", sg.obs_dot),),
              "observer (28)-(29) and integral of e: d/dt (xhat, z, int e)",
              {"q_m": "rad", "obs": "m, m/s, m s", "ref": "m, m/s, m/s^2", "gain": u_gain, "obs_dot": "m/s, m/s^2, m"},

@@ -53,6 +53,58 @@ def _void_unused(src: str) -> str:
     return "".join(out)
 
 
+# Math calls of the generated C, in the precision of casadi_real.
+MATH = ("sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh", "exp", "log", "sqrt",
+        "pow", "fabs", "floor", "ceil", "fmin", "fmax", "copysign", "erf", "expm1", "log1p")
+_CALL = re.compile(r"(?<![\w.])(" + "|".join(MATH) + r")\(")
+# A float literal inside an expression: "(1./a012)".
+_STMT = re.compile(r"^(\s+\w+(?:\[\d+\])*=)(.*;)$")
+_LITERAL = re.compile(r"(?<![\w.])(\d+\.\d*(?:e[-+]?\d+)?)(?![\w.])")
+_PURE_LITERAL = re.compile(r"^-?\d+\.\d*(?:e[-+]?\d+)?;$")
+# Chooses sinf or sin, ... by what casadi_real expands to, in the
+# preprocessor (C99, no <tgmath.h>: newlib's does not build).
+PRECISION = """/* Math calls in the precision of casadi_real: NNOSC_M(sin) is sinf when
+ * casadi_real is float, sin when it is double. */
+#define NNOSC_CAT_(a, b) a##b
+#define NNOSC_CAT(a, b) NNOSC_CAT_(a, b)
+#define NNOSC_REAL_IS_double 0
+#define NNOSC_REAL_IS_float 1
+#if NNOSC_CAT(NNOSC_REAL_IS_, casadi_real)
+#define NNOSC_M(fn) fn##f
+#else
+#define NNOSC_M(fn) fn
+#endif
+"""
+
+
+def _single_precision_safe(src: str) -> str:
+    """Math and literals in the precision of casadi_real, so it may be float.
+
+    Every math call becomes NNOSC_M(f)(...) (see PRECISION, inserted after the
+    casadi_real default). A literal assigned on its own (``a=1.5e-01;``) is
+    converted once at compile time; one inside an expression is cast to
+    casadi_real. So a float build has no double promotion (-Wdouble-promotion).
+    """
+    out, done = [], False
+    lines = src.splitlines(keepends=True)
+    for i, line in enumerate(lines):
+        m = _STMT.match(line.rstrip("\n"))
+        if m:
+            rhs = m.group(2)
+            if not _PURE_LITERAL.match(rhs) and _LITERAL.search(rhs):
+                rhs = _LITERAL.sub(r"((casadi_real)\1)", rhs)
+            line = m.group(1) + _CALL.sub(r"NNOSC_M(\1)(", rhs) + "\n"
+        out.append(line)
+        if not done and line.startswith("#define casadi_real double") and lines[i + 1].startswith("#endif"):
+            out.append(lines[i + 1])
+            out.append("\n" + PRECISION)
+            lines[i + 1] = ""
+            done = True
+    if not done:
+        raise ValueError("generated C without the casadi_real default")
+    return "".join(out)
+
+
 def jacobians(f: ca.Function, name: str, only: tuple[str, ...] | None = None) -> list[ca.Function]:
     """f's Jacobian w.r.t. each input (or those named in ``only``).
 
@@ -97,7 +149,7 @@ def _jac_units(term: Term, in_name: str) -> dict[str, str]:
     return units
 
 
-def emit(robot: str, terms: list[Term], out_dir: str | Path, meta: dict) -> Path:
+def emit(robot: str, terms: list[Term], out_dir: str | Path, meta: dict, extras=None) -> Path:
     """Write ``<out_dir>/<robot>/`` atomically and return its path.
 
     Parameters
@@ -106,6 +158,9 @@ def emit(robot: str, terms: list[Term], out_dir: str | Path, meta: dict) -> Path
     terms : symbolic terms from :func:`nnosc.codegen.opspace.build`.
     out_dir : parent folder; created if missing.
     meta : facts recorded in the manifest and header (source hash, tip, ...).
+    extras : optional callable(manifest) -> (manifest entries, {file name: text})
+        for files rendered from the functions' facts (controller library,
+        build files).
     """
     prefix = robot + "_"
     out_dir = Path(out_dir)
@@ -125,11 +180,16 @@ def emit(robot: str, terms: list[Term], out_dir: str | Path, meta: dict) -> Path
             for fn, _, _ in fam:
                 cg.add(fn)
             src = cg.dump()
-            (stage / f"{f.name()}.c").write_text(_void_unused(src))
+            (stage / f"{f.name()}.c").write_text(_single_precision_safe(_void_unused(src)))
             infos = [_info(fn, doc, units) for fn, doc, units in fam]
             infos[0]["jacobians"] = jac_inputs
             functions += infos
         manifest = {"robot": robot, "prefix": prefix, **meta, "functions": functions}
+        if extras is not None:
+            entries, files = extras(manifest)
+            manifest.update(entries)
+            for name, text in files.items():
+                (stage / name).write_text(text)
         (stage / "manifest.json").write_text(json.dumps(manifest, indent=1, sort_keys=True) + "\n")
         (stage / f"{robot}.h").write_text(header(manifest))
         os.chmod(stage, 0o755)
@@ -197,6 +257,8 @@ def header(manifest: dict) -> str:
         "#ifndef casadi_int",
         "#define casadi_int long long int",
         "#endif",
+        "",
+        *PRECISION.splitlines(),
         "",
         "#ifdef __cplusplus",
         'extern "C" {',

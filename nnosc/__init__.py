@@ -21,3 +21,11 @@ def load(robot="puma560", **kwargs):
     from nnosc.runtime import load as _load
 
     return _load(robot, **kwargs)
+
+
+def Controller(robot="puma560", kind="nn", config=None, **kwargs):  # noqa: N802 (a class to its users)
+    """A generated controller stepped through its C library; see
+    :class:`nnosc.runtime.controller.Controller`."""
+    from nnosc.runtime.controller import Controller as _Controller
+
+    return _Controller(robot, kind, config, **kwargs)

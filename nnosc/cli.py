@@ -132,6 +132,21 @@ def _cmd_paper(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_export_params(args: argparse.Namespace) -> int:
+    from nnosc.runtime import params
+
+    if args.out is not None:
+        params.check_writable(args.out)
+    robot, cfg = _load_experiment(args)
+    text = params.header(robot, cfg, source=str(args.config) if args.config else "the shipped config")
+    if args.out is None:
+        sys.stdout.write(text)
+    else:
+        params.write(args.out, text)
+        print(f"wrote {args.out}")
+    return 0
+
+
 def parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="nnosc", description=__doc__)
     sub = ap.add_subparsers(dest="command", required=True)
@@ -173,6 +188,14 @@ def parser() -> argparse.ArgumentParser:
     pap.add_argument("--out", type=Path, default=Path("results"), help="output folder (default: ./results)")
     pap.add_argument("--no-progress", action="store_true", help="no progress bar")
     pap.set_defaults(run=_cmd_paper)
+
+    exp = sub.add_parser("export-params", help="write a config's controller parameters as a C header")
+    exp.add_argument("--config", type=Path, help="TOML config (default: the shipped paper.toml)")
+    exp.add_argument("--robot", help="generated robot name or folder (default: from the config)")
+    exp.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",
+                     help="override a config value (TOML syntax), repeatable")
+    exp.add_argument("--out", type=Path, help="header to write (default: standard output)")
+    exp.set_defaults(run=_cmd_export_params)
 
     from nnosc.verify import report
 

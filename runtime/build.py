@@ -42,7 +42,8 @@ def _key(sources: list[Path], headers: list[Path], cc: str, flags: tuple[str, ..
     return h.hexdigest()[:24]
 
 
-def shared_library(folder: str | Path, flags: tuple[str, ...] = DEFAULT_FLAGS, jobs: int | None = None) -> Path:
+def shared_library(folder: str | Path, flags: tuple[str, ...] = DEFAULT_FLAGS, jobs: int | None = None,
+                   extra: tuple[tuple[Path, tuple[str, ...]], ...] = (), name: str | None = None) -> Path:
     """Compile every ``*.c`` of ``folder`` into one shared library; return its path.
 
     Parameters
@@ -50,33 +51,44 @@ def shared_library(folder: str | Path, flags: tuple[str, ...] = DEFAULT_FLAGS, j
     folder : a generated robot folder.
     flags : compiler flags (``-fPIC`` is needed for a shared library).
     jobs : parallel compiler processes (default: the number of CPUs).
+    extra : further (source, extra flags) compiled into the same library, with
+        ``folder`` on their include path (the simulator core).
+    name : library name (default: the folder's).
     """
     folder = Path(folder)
-    sources = sorted(folder.glob("*.c"))
-    if not sources:
+    headers = sorted(folder.glob("*.h"))
+    # (source, flags, headers it may include)
+    units = [(src, tuple(flags), headers) for src in sorted(folder.glob("*.c"))]
+    if not units:
         raise BuildError(f"no C sources in {folder}")
+    for src, more in extra:
+        src = Path(src)
+        units.append((src, (*flags, f"-I{folder}", *more), headers + sorted(src.parent.glob("*.h"))))
     cc = _compiler()
-    key = _key(sources, sorted(folder.glob("*.h")), cc, tuple(flags))
-    lib = cache_dir() / f"{folder.name}-{key}.so"
+    h = hashlib.sha256()
+    for src, fl, hdr in units:
+        h.update(_key([src], hdr, cc, fl).encode())
+    key = h.hexdigest()[:24]
+    lib = cache_dir() / f"{name or folder.name}-{key}.so"
     if lib.is_file():
         return lib
     lib.parent.mkdir(parents=True, exist_ok=True)
-    headers = sorted(folder.glob("*.h"))
     work = Path(tempfile.mkdtemp(prefix="build-", dir=lib.parent))
     try:
-        def compile_one(src: Path) -> Path:
+        def compile_one(unit) -> Path:
             # Objects are cached one by one, so a regeneration that changes a
             # few files recompiles only those.
-            obj = cache_dir() / "obj" / f"{src.stem}-{_key([src], headers, cc, tuple(flags))}.o"
+            src, fl, hdr = unit
+            obj = cache_dir() / "obj" / f"{src.stem}-{_key([src], hdr, cc, fl)}.o"
             if not obj.is_file():
                 obj.parent.mkdir(parents=True, exist_ok=True)
                 tmp_obj = work / (src.stem + ".o")
-                _run([cc, *flags, "-c", str(src), "-o", str(tmp_obj)])
+                _run([cc, *fl, "-c", str(src), "-o", str(tmp_obj)])
                 os.replace(tmp_obj, obj)
             return obj
 
         with ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:
-            objects = list(pool.map(compile_one, sources))
+            objects = list(pool.map(compile_one, units))
         tmp_lib = work / "lib.so"
         _run([cc, "-shared", *[str(o) for o in objects], "-o", str(tmp_lib), "-lm"])
         os.replace(tmp_lib, lib)

@@ -123,7 +123,11 @@ def prepare(robot: Robot, cfg: dict, controller: str, seconds: float | None = No
     T = duration(cfg) if seconds is None else float(seconds)
     t = np.arange(int(round(T / h))) * h
     ref = reference(robot, cfg, t)
-    facts = check_path(robot, cfg, ref, h)
+    # The path facts (and the matched ID gains) come from the whole first
+    # period whatever the duration run, so a short run has the same gains.
+    tr = cfg["trajectory"]
+    one_period = np.arange(int(round((tr["ramp_time"] + tr["period"]) / h)) + 1) * h
+    facts = check_path(robot, cfg, reference(robot, cfg, one_period), h)
     if controller == "nn":
         facts["gain_margin_51"] = check_gain_condition(cfg, facts["M_m"])
     q0 = ik(robot, ref[0, :6], np.asarray(cfg["trajectory"]["center_q"], float))

@@ -15,6 +15,7 @@ import numpy as np
 
 from nnosc.errors import NnoscError
 from nnosc.runtime import build
+from nnosc.runtime.cstruct import fill, structure
 from nnosc.runtime.robot import Robot
 
 N = 6
@@ -41,46 +42,24 @@ class SimulationError(NnoscError):
         self.log = log
 
 
-_FN = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p,
-                       ctypes.c_int)
-
-
-class _Fn(ctypes.Structure):
-    _fields_ = [("f", ctypes.c_void_p), ("sz_arg", ctypes.c_longlong), ("sz_res", ctypes.c_longlong),
-                ("sz_iw", ctypes.c_longlong), ("sz_w", ctypes.c_longlong)]
-
-
-_ROBOT_FNS = ("fd", "fk", "nn_observer", "nn_observer_jac", "nn_control", "nn_tuning", "id_control", "pd_control")
-
-
-class _Robot(ctypes.Structure):
-    _fields_ = [("nw", ctypes.c_int), ("w_block", ctypes.c_longlong * 8)] + [(n, _Fn) for n in _ROBOT_FNS]
-
-
-class _Config(ctypes.Structure):
-    _fields_ = [
-        ("controller", ctypes.c_int), ("n_sub", ctypes.c_int), ("dt_plant", ctypes.c_double),
-        ("tau_max", ctypes.c_double * N), ("enc_res", ctypes.c_double * N),
-        ("gain_nn", ctypes.c_double * (5 * N)), ("tune", ctypes.c_double * (4 * N + 5)),
-        ("gain_id", ctypes.c_double * (3 * N)), ("gain_pd", ctypes.c_double * (2 * N)),
-        ("vel_filter_tc", ctypes.c_double), ("log_every", ctypes.c_int),
-    ]
-
-
-class _State(ctypes.Structure):
-    _fields_ = [
-        ("t", ctypes.c_double), ("step", ctypes.c_longlong), ("q", ctypes.c_double * N),
-        ("qd", ctypes.c_double * N), ("obs", ctypes.c_double * NOBS), ("w", ctypes.POINTER(ctypes.c_double)),
-        ("x_prev", ctypes.c_double * N), ("xd_est", ctypes.c_double * N), ("int_e", ctypes.c_double * N),
-        ("started", ctypes.c_int),
-    ]
-
-
-def _core() -> ctypes.CDLL:
-    lib = ctypes.CDLL(str(build.shared_library(CORE_DIR)))
-    lib.nnosc_run.restype = ctypes.c_int
-    lib.nnosc_work_doubles.restype = ctypes.c_longlong
-    lib.nnosc_work_ints.restype = ctypes.c_longlong
+def _core(robot: Robot) -> ctypes.CDLL:
+    """The core compiled with the robot's generated C (controllers included)."""
+    name = robot.name
+    defines = (f"-DNNOSC_ROBOT={name}", f"-DNNOSC_ROBOT_UP={name.upper()}", f'-DNNOSC_CTRL_HEADER="{name}_ctrl.h"')
+    path = build.shared_library(robot.folder, extra=((CORE_DIR / "nnosc_sim.c", defines),), name=f"{name}-sim")
+    lib = ctypes.CDLL(str(path))
+    P, V, LL = ctypes.POINTER(ctypes.c_double), ctypes.c_void_p, ctypes.c_longlong
+    for fn, args, res in (
+        ("nnosc_sim_size", [], LL),
+        ("nnosc_sim_init", [V, ctypes.c_int, V, P, ctypes.c_int, ctypes.c_int], ctypes.c_int),
+        ("nnosc_sim_run", [V, P, LL, P, LL, ctypes.POINTER(LL), ctypes.POINTER(LL)], ctypes.c_int),
+        ("nnosc_sim_time", [V], ctypes.c_double),
+        ("nnosc_sim_plant", [V, P, P], None),
+        ("nnosc_sim_controller_status", [V], ctypes.c_int),
+        ("nnosc_sim_weights", [V], P),
+    ):
+        f = getattr(lib, fn)
+        f.argtypes, f.restype = args, res
     return lib
 
 
@@ -109,22 +88,23 @@ class Simulator:
 
     def __init__(self, robot: Robot):
         self.robot = robot
-        self._core = _core()
-        self._r = _Robot()
-        layout = robot.manifest["nn_layout"]
-        self.nw = layout["size"]
-        self._r.nw = self.nw
-        for i, (name, (r, c)) in enumerate(layout["blocks"]):
-            self._r.w_block[i] = r * c
-        for field in _ROBOT_FNS:
-            gen_name = "nn_observer_jac_obs" if field == "nn_observer_jac" else field
-            info = robot.info(gen_name)
-            fn = getattr(self._r, field)
-            fn.f = robot.address(gen_name)
-            work = info["work"]
-            fn.sz_arg, fn.sz_res, fn.sz_iw, fn.sz_w = work["sz_arg"], work["sz_res"], work["sz_iw"], work["sz_w"]
-        self._work = np.zeros(self._core.nnosc_work_doubles(ctypes.byref(self._r)))
-        self._iwork = np.zeros(self._core.nnosc_work_ints(ctypes.byref(self._r)), dtype=np.int64)
+        self._core = _core(robot)
+        self.nw = robot.manifest["nn_layout"]["size"]
+        self._structs = robot.manifest["control"]["structs"]
+        self._status = {v: k for k, v in robot.manifest["control"]["status"].items()}
+        self._block = np.zeros(self._core.nnosc_sim_size(), dtype=np.uint8)
+
+    def params(self, s: Setup) -> ctypes.Structure:
+        """The controller's params struct for a setup."""
+        vals = {"h": s.h, "tau_max": s.tau_max, "enc_res": s.enc_res}
+        if s.controller == "nn":
+            w0 = np.asarray(s.w0, dtype=float)
+            if w0.shape != (self.nw,):
+                raise SimulationError(f"initial weights must have {self.nw} entries, have {w0.size}")
+            vals.update(gain=s.gain_nn, tune=s.tune, w0=w0)
+        else:
+            vals.update(gain=s.gain_id if s.controller == "id" else s.gain_pd, vel_filter_tc=s.vel_filter_tc)
+        return fill(structure(f"{s.controller}_params", self._structs[f"{s.controller}_params"])(), vals)
 
     def run(self, s: Setup, progress=None) -> dict:
         """Run one closed loop; return the log as a dict of arrays.
@@ -132,55 +112,54 @@ class Simulator:
         Raises
         ------
         SimulationError
-            On NaN/inf (with the log up to that point in ``.log``).
+            On NaN/inf or a controller error (with the log up to then in ``.log``).
         """
-        cfg = _Config()
-        cfg.controller = CONTROLLERS[s.controller]
-        cfg.n_sub = s.n_sub
-        cfg.dt_plant = s.h / s.n_sub
-        cfg.vel_filter_tc = s.vel_filter_tc
-        cfg.log_every = s.log_every
-        for name in ("tau_max", "enc_res", "gain_nn", "tune", "gain_id", "gain_pd"):
-            getattr(cfg, name)[:] = [float(v) for v in getattr(s, name)]
-        st = _State()
-        st.q[:] = [float(v) for v in s.q0]
-        w = np.ascontiguousarray(s.w0, dtype=np.float64).copy()
-        if w.shape != (self.nw,):
-            raise SimulationError(f"initial weights must have {self.nw} entries, have {w.size}")
-        st.w = w.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
-        x0 = self.robot.fk(s.q0)
-        st.obs[:N] = [float(v) for v in x0]  # the observer starts at the first reading
+        P = ctypes.POINTER(ctypes.c_double)
+        params = self.params(s)
+        sim = self._block.ctypes.data_as(ctypes.c_void_p)
+        q0 = np.ascontiguousarray(s.q0, dtype=np.float64)
+        status = self._core.nnosc_sim_init(sim, CONTROLLERS[s.controller], ctypes.byref(params),
+                                           q0.ctypes.data_as(P), int(s.n_sub), int(s.log_every))
+        if status != 0:
+            raise SimulationError(self._what(status, sim) + " at the start")
         ref = np.ascontiguousarray(s.ref, dtype=np.float64)
         steps = ref.shape[0]
         cap = (steps + s.log_every - 1) // s.log_every
         log = np.zeros((cap, LOG_WIDTH))
-        dp = ctypes.POINTER(ctypes.c_double)
         # Chunks of whole log periods (about 1 s) so a caller can show progress.
         chunk = max(s.log_every, int(round(1.0 / s.h)) // s.log_every * s.log_every)
-        k0, count, status = 0, 0, 0
+        k0, count = 0, 0
         while k0 < steps and status == 0:
             n = min(chunk, steps - k0)
             done, got = ctypes.c_longlong(0), ctypes.c_longlong(0)
-            status = self._core.nnosc_run(
-                ctypes.byref(self._r), ctypes.byref(cfg), ctypes.byref(st),
-                ref[k0:].ctypes.data_as(dp), ctypes.c_longlong(n),
-                log[count:].ctypes.data_as(dp), ctypes.c_longlong(cap - count),
-                self._work.ctypes.data_as(dp), self._iwork.ctypes.data_as(ctypes.POINTER(ctypes.c_longlong)),
-                ctypes.byref(done), ctypes.byref(got),
-            )
+            status = self._core.nnosc_sim_run(sim, ref[k0:].ctypes.data_as(P), n, log[count:].ctypes.data_as(P),
+                                              cap - count, ctypes.byref(done), ctypes.byref(got))
             k0 += done.value
             count += got.value
             if progress is not None:
                 progress(k0, steps)
         out = split_log(log[:count])
-        out["w_final"] = w
+        if s.controller == "nn":
+            out["w_final"] = np.ctypeslib.as_array(self._core.nnosc_sim_weights(sim), (self.nw,)).copy()
+        else:
+            out["w_final"] = np.asarray(s.w0, dtype=float).copy()
         out["steps_done"] = k0
         if status != 0:
-            what = {1: "NaN or inf in the closed loop", 2: "bad arguments to the core",
-                    3: "a generated function failed"}.get(status, f"status {status}")
-            q = np.array(st.q[:])
-            raise SimulationError(f"{what} at t = {st.t:.4f} s (step {k0}), q = {np.round(q, 4).tolist()}", out)
+            q, qd = np.zeros(N), np.zeros(N)
+            self._core.nnosc_sim_plant(sim, q.ctypes.data_as(P), qd.ctypes.data_as(P))
+            t = self._core.nnosc_sim_time(sim)
+            raise SimulationError(f"{self._what(status, sim)} at t = {t:.4f} s (step {k0}), "
+                                  f"q = {np.round(q, 4).tolist()}", out)
         return out
+
+    def _what(self, status: int, sim) -> str:
+        if status == 4:
+            c = self._core.nnosc_sim_controller_status(sim)
+            name = self._status.get(c, str(c))
+            what = {"ENONFINITE": "NaN or inf in the controller's result", "EINPUT": "NaN or inf in the controller's input"}
+            return f"{what[name]} (its step returned {name})" if name in what else f"the controller returned {name}"
+        return {1: "NaN or inf in the plant", 2: "bad arguments to the core",
+                3: "a generated function failed"}.get(status, f"status {status}")
 
 
 def split_log(log: np.ndarray) -> dict:

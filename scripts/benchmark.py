@@ -1,4 +1,4 @@
-"""Benchmark: one NN control step in the generated C, and the simulation's
+"""Benchmark: the generated controllers' steps in C, and the simulation's
 real-time factor.
 
     python scripts/benchmark.py [--robot puma560] [--repeat 20000]
@@ -23,6 +23,7 @@ import numpy as np
 
 import nnosc
 from nnosc.runtime import build, config, experiment
+from nnosc.runtime.controller import Controller
 from nnosc.runtime.sim import Simulator
 
 HARNESS = r"""
@@ -37,6 +38,17 @@ double time_fn(fn_t f, const double **arg, double **res, long long *iw, double *
   for (b = 0; b < 5; ++b) {
     double t0 = now(); long r;
     for (r = 0; r < reps; ++r) f(arg, res, iw, w, 0);
+    best[b] = (now() - t0) / reps * 1e6;
+  }
+  for (i = 0; i < 5; ++i) for (j = i + 1; j < 5; ++j) if (best[j] < best[i]) { double t = best[i]; best[i] = best[j]; best[j] = t; }
+  return best[2];
+}
+typedef int (*step_t)(void *, const double *, const double *, double *);
+double time_step(step_t f, void *ctx, const double *q, const double *ref, double *tau, long reps) {
+  double best[5]; int b, i, j;
+  for (b = 0; b < 5; ++b) {
+    double t0 = now(); long r;
+    for (r = 0; r < reps; ++r) f(ctx, q, ref, tau);
     best[b] = (now() - t0) / reps * 1e6;
   }
   for (i = 0; i < 5; ++i) for (j = i + 1; j < 5; ++j) if (best[j] < best[i]) { double t = best[i]; best[i] = best[j]; best[j] = t; }
@@ -66,6 +78,19 @@ def time_call(h: ctypes.CDLL, robot, name: str, args: list[np.ndarray], reps: in
     return h.time_fn(ctypes.c_void_p(robot.address(name)), arg, res, iw, wk, ctypes.c_long(reps))
 
 
+def time_controller(h: ctypes.CDLL, robot, kind: str, cfg: dict, q, ref, reps: int) -> float:
+    """Median us per <robot>_<kind>_step call, after 200 steps on the same input."""
+    ctrl = Controller(robot, kind, cfg)
+    ctrl.reset(q)
+    for _ in range(200):
+        ctrl.step(q, ref)
+    P = ctypes.POINTER(ctypes.c_double)
+    q, ref, tau = (np.ascontiguousarray(a, dtype=float) for a in (q, ref, np.zeros(6)))
+    fn = ctypes.cast(getattr(robot._lib, f"{robot.manifest['prefix']}{kind}_step"), ctypes.c_void_p)
+    return h.time_step(fn, ctypes.byref(ctrl._ctx), q.ctypes.data_as(P), ref.ctypes.data_as(P),
+                       tau.ctypes.data_as(P), ctypes.c_long(reps))
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--robot", default="puma560")
@@ -73,6 +98,7 @@ def main() -> None:
     args = ap.parse_args()
     robot = nnosc.load(args.robot)
     h = harness()
+    h.time_step.restype = ctypes.c_double
     cfg = config.load()
     setup, _ = experiment.prepare(robot, cfg, "nn", seconds=0.01)
     q = setup.q0
@@ -90,12 +116,17 @@ def main() -> None:
         "pd_control": [q, np.zeros(6), ref, g.pd],
     }
     us = {name: time_call(h, robot, name, a, args.repeat) for name, a in cases.items()}
-    step = us["nn_observer"] + us["nn_observer_jac_obs"] + us["nn_control"] + us["nn_tuning"]
+    us["nn_signals"] = time_call(h, robot, "nn_signals", [q, obs, ref, g.nn, np.array([setup.h])], args.repeat)
+    separate = us["nn_observer"] + us["nn_observer_jac_obs"] + us["nn_control"] + us["nn_tuning"]
+    steps = {kind: time_controller(h, robot, kind, cfg, q, ref, args.repeat) for kind in ("nn", "id", "pd")}
     print(f"per call, median of 5 x {args.repeat} calls [us]   (ratio to fd)")
     for name, t in us.items():
-        print(f"  {name:<22} {t:9.3f}   {t / us['fd']:6.2f}")
-    print(f"  {'NN control step':<22} {step:9.3f}   {step / us['fd']:6.2f}   "
+        print(f"  {name:<28} {t:9.3f}   {t / us['fd']:6.2f}")
+    print(f"  {'NN step as 4 separate calls':<28} {separate:9.3f}   {separate / us['fd']:6.2f}   "
           "(observer + its Jacobian + networks and law + tuning laws)")
+    for kind, t in steps.items():
+        print(f"  {kind + '_step (ctrl.h)':<28} {t:9.3f}   {t / us['fd']:6.2f}")
+    print(f"  fused NN step is {separate / steps['nn']:.2f}x faster than the separate calls")
 
     sim = Simulator(robot)
     print("real-time factor of the paper run (simulated s / wall s):")

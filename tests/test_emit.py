@@ -64,10 +64,25 @@ def test_float_build_compiles(tmp_path):
     assert proc.returncode == 0, proc.stderr[:2000]
 
 
+def test_float_controllers_stay_single_precision(tmp_path):
+    """Every controller source in single precision: no float is promoted to
+    double, neither by a literal nor by a math call (tgmath)."""
+    import json
+
+    folder = _shipped()
+    libs = json.loads((folder / "manifest.json").read_text())["control"]["libraries"]
+    for name in sorted({s for k in ("common", "nn", "id", "pd") for s in libs[k]}):
+        cmd = ["gcc", *STRICT, "-Wdouble-promotion", "-Dcasadi_real=float", "-Dcasadi_int=int", f"-I{folder}",
+               str(folder / name), "-o", str(tmp_path / "x.o")]
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        assert proc.returncode == 0, f"{name}: {proc.stderr[:2000]}"
+
+
 def test_c_sources_use_only_libc_and_libm():
     for src in _shipped().glob("*.c"):
         includes = {ln.split()[1] for ln in src.read_text().splitlines() if ln.startswith("#include")}
-        assert includes <= {"<math.h>", "<string.h>", "<stdlib.h>"}, (src.name, includes)
+        local = {'"puma560.h"', '"puma560_ctrl.h"'}
+        assert includes <= {"<math.h>", "<string.h>", "<stdlib.h>"} | local, (src.name, includes)
         assert "malloc" not in src.read_text()
 
 

@@ -36,8 +36,16 @@ def _base_names(puma):
     return [n for n in puma.functions if "_jac_" not in n]
 
 
+# The fused NN step's front is evaluated only; its parts have Jacobians
+# (fk, J, nn_observer, nn_control).
+NO_JACOBIANS = {"nn_signals"}
+
+
 def test_every_function_has_jacobians(puma):
     for name in _base_names(puma):
+        if name in NO_JACOBIANS:
+            assert puma.info(name)["jacobians"] == []
+            continue
         info = puma.info(name)
         assert info["jacobians"], name
         for a in info["jacobians"]:

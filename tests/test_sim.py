@@ -202,7 +202,10 @@ def test_core_compiles_strictly(cc, tmp_path):
 
     if shutil.which(cc) is None:
         pytest.skip(f"{cc} not installed")
-    cmd = [cc, "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-c", str(CORE_DIR / "nnosc_sim.c"),
-           "-o", str(tmp_path / "core.o")]
+    from nnosc.runtime.robot import generated_folder
+
+    cmd = [cc, "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", f"-I{generated_folder('puma560')}",
+           "-DNNOSC_ROBOT=puma560", "-DNNOSC_ROBOT_UP=PUMA560", '-DNNOSC_CTRL_HEADER="puma560_ctrl.h"',
+           "-c", str(CORE_DIR / "nnosc_sim.c"), "-o", str(tmp_path / "core.o")]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr

@@ -32,13 +32,25 @@
 #define casadi_int long long int
 #endif
 
+/* Math calls in the precision of casadi_real: NNOSC_M(sin) is sinf when
+ * casadi_real is float, sin when it is double. */
+#define NNOSC_CAT_(a, b) a##b
+#define NNOSC_CAT(a, b) NNOSC_CAT_(a, b)
+#define NNOSC_REAL_IS_double 0
+#define NNOSC_REAL_IS_float 1
+#if NNOSC_CAT(NNOSC_REAL_IS_, casadi_real)
+#define NNOSC_M(fn) fn##f
+#else
+#define NNOSC_M(fn) fn
+#endif
+
 #ifdef __cplusplus
 extern "C" {
 #endif
 
 #define PUMA560_NQ 6
 #define PUMA560_SZ_ARG_MAX 6
-#define PUMA560_SZ_RES_MAX 5
+#define PUMA560_SZ_RES_MAX 9
 #define PUMA560_SZ_IW_MAX 0
 #define PUMA560_SZ_W_MAX 1930
 
@@ -873,6 +885,33 @@ casadi_int puma560_fx_basic_jac_qd_n_in(void);
 casadi_int puma560_fx_basic_jac_qd_n_out(void);
 const casadi_int *puma560_fx_basic_jac_qd_sparsity_in(casadi_int i);
 const casadi_int *puma560_fx_basic_jac_qd_sparsity_out(casadi_int i);
+
+/* puma560_nn_signals: front of the fused NN step: x, J_a, signals (18)-(23), qhat' = J_a^-1 xhat', and the observer state one sample h later
+ *   in  0 q_m          [6]      rad
+ *   in  1 obs          [18]     m, m/s, m s
+ *   in  2 ref          [18]     m, m/s, m/s^2
+ *   in  3 gain         [30]     1/s, 1/s^2, 1/s, 1/s, N s/m
+ *   in  4 h            [1]      s
+ *   out 0 x            [6]      m, rad
+ *   out 1 J            [6x6]    m/rad, 1
+ *   out 2 xhat_dot     [6]      m/s, rad/s
+ *   out 3 xd_r         [6]      m/s, rad/s
+ *   out 4 xdd_r        [6]      m/s^2, rad/s^2
+ *   out 5 xd_0         [6]      m/s, rad/s
+ *   out 6 s            [6]      m/s, rad/s
+ *   out 7 qhat_dot     [6]      rad/s
+ *   out 8 obs_next     [18]     m, m/s, m s
+ */
+#define PUMA560_NN_SIGNALS_SZ_ARG 5
+#define PUMA560_NN_SIGNALS_SZ_RES 9
+#define PUMA560_NN_SIGNALS_SZ_IW 0
+#define PUMA560_NN_SIGNALS_SZ_W 119
+int puma560_nn_signals(const casadi_real **arg, casadi_real **res, casadi_int *iw, casadi_real *w, int mem);
+int puma560_nn_signals_work(casadi_int *sz_arg, casadi_int *sz_res, casadi_int *sz_iw, casadi_int *sz_w);
+casadi_int puma560_nn_signals_n_in(void);
+casadi_int puma560_nn_signals_n_out(void);
+const casadi_int *puma560_nn_signals_sparsity_in(casadi_int i);
+const casadi_int *puma560_nn_signals_sparsity_out(casadi_int i);
 
 /* puma560_nn_observer: observer (28)-(29) and integral of e: d/dt (xhat, z, int e)
  *   in  0 q_m          [6]      rad

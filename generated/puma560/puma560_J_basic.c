@@ -13,6 +13,18 @@
 #define casadi_real double
 #endif
 
+/* Math calls in the precision of casadi_real: NNOSC_M(sin) is sinf when
+ * casadi_real is float, sin when it is double. */
+#define NNOSC_CAT_(a, b) a##b
+#define NNOSC_CAT(a, b) NNOSC_CAT_(a, b)
+#define NNOSC_REAL_IS_double 0
+#define NNOSC_REAL_IS_float 1
+#if NNOSC_CAT(NNOSC_REAL_IS_, casadi_real)
+#define NNOSC_M(fn) fn##f
+#else
+#define NNOSC_M(fn) fn
+#endif
+
 #ifndef casadi_int
 #define casadi_int long long int
 #endif
@@ -61,20 +73,20 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a24, a25, a26, a27, a28, a29;
   a00=4.3180000000000002e-01;
   a01=arg[0]? arg[0][0] : 0;
-  a02=sin(a01);
+  a02=NNOSC_M(sin)(a01);
   a03=arg[0]? arg[0][1] : 0;
-  a04=cos(a03);
+  a04=NNOSC_M(cos)(a03);
   a05=(a02*a04);
-  a01=cos(a01);
+  a01=NNOSC_M(cos)(a01);
   a06=2.2204460492503131e-16;
-  a03=sin(a03);
+  a03=NNOSC_M(sin)(a03);
   a07=(a06*a03);
   a08=(a01*a07);
   a05=(a05+a08);
   a08=(a00*a05);
   a09=2.0299999999999999e-02;
   a10=arg[0]? arg[0][2] : 0;
-  a11=cos(a10);
+  a11=NNOSC_M(cos)(a10);
   a12=(a05*a11);
   a13=(a06*a04);
   a14=(a01*a13);
@@ -83,7 +95,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a16=(a03+a16);
   a17=(a02*a16);
   a14=(a14-a17);
-  a10=sin(a10);
+  a10=NNOSC_M(sin)(a10);
   a17=(a14*a10);
   a12=(a12+a17);
   a17=(a09*a12);
@@ -221,12 +233,12 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][23]=a03;
   a13=(a06*a03);
   a17=arg[0]? arg[0][3] : 0;
-  a09=cos(a17);
+  a09=NNOSC_M(cos)(a17);
   a24=(a06*a09);
   a27=(a04*a24);
   a07=(a06*a09);
   a27=(a27-a07);
-  a17=sin(a17);
+  a17=NNOSC_M(sin)(a17);
   a07=(a15*a17);
   a07=(a17+a07);
   a08=(a28*a07);
@@ -274,7 +286,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][28]=a25;
   if (res[0]!=0) res[0][29]=a13;
   a08=arg[0]? arg[0][4] : 0;
-  a05=cos(a08);
+  a05=NNOSC_M(cos)(a08);
   a26=(a06*a05);
   a27=(a27*a26);
   a03=(a03*a05);
@@ -285,7 +297,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a10=(a06*a17);
   a04=(a04-a10);
   a28=(a28+a04);
-  a08=sin(a08);
+  a08=NNOSC_M(sin)(a08);
   a15=(a15*a08);
   a08=(a08+a15);
   a28=(a28*a08);
@@ -437,22 +449,22 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a60, a61, a62, a63, a64, a65, a66, a67, a68, a69, a70;
   a00=4.3180000000000002e-01;
   a01=arg[0]? arg[0][1] : 0;
-  a02=cos(a01);
+  a02=NNOSC_M(cos)(a01);
   a03=arg[0]? arg[0][0] : 0;
-  a04=cos(a03);
+  a04=NNOSC_M(cos)(a03);
   a05=(a02*a04);
   a06=2.2204460492503131e-16;
-  a07=sin(a01);
+  a07=NNOSC_M(sin)(a01);
   a08=(a06*a07);
-  a09=sin(a03);
+  a09=NNOSC_M(sin)(a03);
   a10=(a08*a09);
   a05=(a05-a10);
   a10=(a00*a05);
   a11=2.0299999999999999e-02;
   a12=arg[0]? arg[0][2] : 0;
-  a13=cos(a12);
+  a13=NNOSC_M(cos)(a12);
   a14=(a13*a05);
-  a15=sin(a12);
+  a15=NNOSC_M(sin)(a12);
   a16=(a06*a02);
   a17=(a16*a09);
   a18=4.9303806576313238e-32;
@@ -532,10 +544,10 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a33=(a33-a34);
   a32=(a32-a33);
   if (res[0]!=0) res[0][7]=a32;
-  a32=cos(a03);
+  a32=NNOSC_M(cos)(a03);
   a33=(a32*a30);
   a34=(a32*a02);
-  a03=sin(a03);
+  a03=NNOSC_M(sin)(a03);
   a41=(a03*a08);
   a34=(a34-a41);
   a41=(a00*a34);
@@ -660,12 +672,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][23]=a31;
   a24=(a06*a39);
   a20=arg[0]? arg[0][3] : 0;
-  a35=cos(a20);
+  a35=NNOSC_M(cos)(a20);
   a10=(a06*a35);
   a28=(a38*a10);
   a41=(a06*a35);
   a28=(a28-a41);
-  a41=sin(a20);
+  a41=NNOSC_M(sin)(a20);
   a08=(a18*a41);
   a08=(a41+a08);
   a25=(a36*a08);
@@ -735,7 +747,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][28]=a05;
   if (res[0]!=0) res[0][29]=a31;
   a56=arg[0]? arg[0][4] : 0;
-  a59=cos(a56);
+  a59=NNOSC_M(cos)(a56);
   a60=(a06*a59);
   a61=(a28*a60);
   a62=(a39*a59);
@@ -746,7 +758,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a65=(a06*a41);
   a64=(a64-a65);
   a62=(a62+a64);
-  a64=sin(a56);
+  a64=NNOSC_M(sin)(a56);
   a65=(a18*a64);
   a64=(a64+a65);
   a65=(a62*a64);
@@ -836,10 +848,10 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][33]=a29;
   if (res[0]!=0) res[0][34]=a22;
   if (res[0]!=0) res[0][35]=a31;
-  a22=cos(a01);
+  a22=NNOSC_M(cos)(a01);
   a29=(a06*a22);
   a27=(a32*a29);
-  a01=sin(a01);
+  a01=NNOSC_M(sin)(a01);
   a30=(a03*a01);
   a27=(a27-a30);
   a30=(a00*a27);
@@ -1140,9 +1152,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][69]=a48;
   if (res[0]!=0) res[0][70]=a29;
   if (res[0]!=0) res[0][71]=a14;
-  a14=cos(a12);
+  a14=NNOSC_M(cos)(a12);
   a29=(a16*a14);
-  a12=sin(a12);
+  a12=NNOSC_M(sin)(a12);
   a48=(a49*a12);
   a29=(a29-a48);
   a48=(a11*a29);
@@ -1436,12 +1448,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][129]=a31;
   if (res[0]!=0) res[0][130]=a31;
   if (res[0]!=0) res[0][131]=a31;
-  a48=sin(a20);
+  a48=NNOSC_M(sin)(a20);
   a37=(a06*a48);
   a35=(a06*a48);
   a11=(a38*a35);
   a37=(a37-a11);
-  a20=cos(a20);
+  a20=NNOSC_M(cos)(a20);
   a11=(a18*a20);
   a11=(a20+a11);
   a00=(a36*a11);
@@ -1572,12 +1584,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][171]=a31;
   if (res[0]!=0) res[0][172]=a31;
   if (res[0]!=0) res[0][173]=a31;
-  a35=sin(a56);
+  a35=NNOSC_M(sin)(a56);
   a06=(a06*a35);
   a55=(a55*a06);
   a51=(a51*a35);
   a55=(a55+a51);
-  a56=cos(a56);
+  a56=NNOSC_M(cos)(a56);
   a18=(a18*a56);
   a56=(a56+a18);
   a26=(a26*a56);

@@ -13,6 +13,18 @@
 #define casadi_real double
 #endif
 
+/* Math calls in the precision of casadi_real: NNOSC_M(sin) is sinf when
+ * casadi_real is float, sin when it is double. */
+#define NNOSC_CAT_(a, b) a##b
+#define NNOSC_CAT(a, b) NNOSC_CAT_(a, b)
+#define NNOSC_REAL_IS_double 0
+#define NNOSC_REAL_IS_float 1
+#if NNOSC_CAT(NNOSC_REAL_IS_, casadi_real)
+#define NNOSC_M(fn) fn##f
+#else
+#define NNOSC_M(fn) fn
+#endif
+
 #ifndef casadi_int
 #define casadi_int long long int
 #endif
@@ -69,18 +81,18 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a72, a73, a74, a75, a76, a77, a78, a79, a80, a81, a82, a83;
   casadi_real a84, a85, a86, a87, a88, a89;
   a00=arg[0]? arg[0][0] : 0;
-  a01=sin(a00);
+  a01=NNOSC_M(sin)(a00);
   a02=arg[0]? arg[0][1] : 0;
-  a03=cos(a02);
+  a03=NNOSC_M(cos)(a02);
   a04=(a01*a03);
-  a00=cos(a00);
+  a00=NNOSC_M(cos)(a00);
   a05=2.2204460492503131e-16;
-  a02=sin(a02);
+  a02=NNOSC_M(sin)(a02);
   a06=(a05*a02);
   a07=(a00*a06);
   a04=(a04+a07);
   a07=arg[0]? arg[0][2] : 0;
-  a08=cos(a07);
+  a08=NNOSC_M(cos)(a07);
   a09=(a04*a08);
   a10=(a05*a03);
   a11=(a00*a10);
@@ -89,23 +101,23 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a13=(a02+a13);
   a14=(a01*a13);
   a11=(a11-a14);
-  a07=sin(a07);
+  a07=NNOSC_M(sin)(a07);
   a14=(a11*a07);
   a09=(a09+a14);
   a14=arg[0]? arg[0][3] : 0;
-  a15=cos(a14);
+  a15=NNOSC_M(cos)(a14);
   a16=(a09*a15);
   a17=(a11*a08);
   a18=(a04*a07);
   a17=(a17-a18);
-  a14=sin(a14);
+  a14=NNOSC_M(sin)(a14);
   a18=(a05*a14);
   a19=(a17*a18);
   a20=(a00*a14);
   a19=(a19+a20);
   a16=(a16+a19);
   a19=arg[0]? arg[0][4] : 0;
-  a20=cos(a19);
+  a20=NNOSC_M(cos)(a19);
   a21=(a16*a20);
   a22=(a05*a15);
   a23=(a17*a22);
@@ -115,7 +127,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a24=(a14+a24);
   a25=(a09*a24);
   a23=(a23-a25);
-  a19=sin(a19);
+  a19=NNOSC_M(sin)(a19);
   a25=(a05*a19);
   a26=(a23*a25);
   a27=(a05*a00);
@@ -124,7 +136,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a26=(a26+a28);
   a21=(a21+a26);
   a26=arg[0]? arg[0][5] : 0;
-  a28=cos(a26);
+  a28=NNOSC_M(cos)(a26);
   a29=(a21*a28);
   a30=(a05*a20);
   a31=(a23*a30);
@@ -134,7 +146,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a32=(a19+a32);
   a33=(a16*a32);
   a31=(a31-a33);
-  a26=sin(a26);
+  a26=NNOSC_M(sin)(a26);
   a33=(a05*a26);
   a34=(a31*a33);
   a35=(a05*a27);
@@ -1079,13 +1091,13 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a216, a217, a218, a219, a220, a221, a222, a223, a224, a225, a226, a227;
   casadi_real a228, a229, a230, a231, a232, a233, a234, a235, a236, a237, a238;
   a000=arg[0]? arg[0][5] : 0;
-  a001=cos(a000);
+  a001=NNOSC_M(cos)(a000);
   a002=arg[0]? arg[0][4] : 0;
-  a003=cos(a002);
+  a003=NNOSC_M(cos)(a002);
   a004=arg[0]? arg[0][3] : 0;
-  a005=cos(a004);
+  a005=NNOSC_M(cos)(a004);
   a006=arg[0]? arg[0][2] : 0;
-  a007=sin(a006);
+  a007=NNOSC_M(sin)(a006);
   a008=4.3180000000000002e-01;
   a009=arg[1]? arg[1][1] : 0;
   a010=2.2204460492503131e-16;
@@ -1095,19 +1107,19 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a012=(a008*a009);
   a013=(a007*a012);
   a014=1.5004999999999999e-01;
-  a015=cos(a006);
+  a015=NNOSC_M(cos)(a006);
   a016=arg[0]? arg[0][1] : 0;
-  a017=cos(a016);
+  a017=NNOSC_M(cos)(a016);
   a018=(a017*a011);
   a019=(a015*a018);
-  a020=sin(a016);
+  a020=NNOSC_M(sin)(a016);
   a021=(a020*a011);
   a022=(a007*a021);
   a019=(a019-a022);
   a022=(a014*a019);
   a022=(a013+a022);
   a023=(a005*a022);
-  a024=sin(a004);
+  a024=NNOSC_M(sin)(a004);
   a025=(a010*a024);
   a026=(a015*a012);
   a027=(a015*a021);
@@ -1139,7 +1151,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a037=(a008*a034);
   a037=(a023+a037);
   a038=(a003*a037);
-  a039=sin(a002);
+  a039=NNOSC_M(sin)(a002);
   a040=(a010*a039);
   a041=(a031*a028);
   a042=(a005*a033);
@@ -1160,7 +1172,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a044=(a044+a046);
   a038=(a038+a044);
   a044=(a001*a038);
-  a046=sin(a000);
+  a046=NNOSC_M(sin)(a000);
   a047=(a010*a046);
   a048=(a010*a003);
   a049=(a048*a043);
@@ -1177,10 +1189,10 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a051=(a051-a053);
   a044=(a044+a051);
   a051=arg[0]? arg[0][0] : 0;
-  a053=cos(a051);
+  a053=NNOSC_M(cos)(a051);
   a054=(a017*a053);
   a055=(a010*a020);
-  a056=sin(a051);
+  a056=NNOSC_M(sin)(a051);
   a057=(a055*a056);
   a054=(a054-a057);
   a057=(a015*a054);
@@ -1449,9 +1461,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a121=(a074*a053);
   a122=(a120*a121);
   a089=(a089-a122);
-  a122=cos(a051);
+  a122=NNOSC_M(cos)(a051);
   a123=(a122*a017);
-  a051=sin(a051);
+  a051=NNOSC_M(sin)(a051);
   a124=(a051*a055);
   a123=(a123-a124);
   a124=(a123*a021);
@@ -2595,10 +2607,10 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][33]=a179;
   if (res[0]!=0) res[0][34]=a162;
   if (res[0]!=0) res[0][35]=a099;
-  a099=cos(a016);
+  a099=NNOSC_M(cos)(a016);
   a162=(a010*a099);
   a179=(a122*a162);
-  a016=sin(a016);
+  a016=NNOSC_M(sin)(a016);
   a096=(a051*a016);
   a179=(a179-a096);
   a096=(a015*a179);
@@ -3897,9 +3909,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][69]=a206;
   if (res[0]!=0) res[0][70]=a213;
   if (res[0]!=0) res[0][71]=a197;
-  a197=cos(a006);
+  a197=NNOSC_M(cos)(a006);
   a213=(a058*a197);
-  a006=sin(a006);
+  a006=NNOSC_M(sin)(a006);
   a206=(a127*a006);
   a213=(a213-a206);
   a206=(a005*a213);
@@ -5091,12 +5103,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][105]=a201;
   if (res[0]!=0) res[0][106]=a224;
   if (res[0]!=0) res[0][107]=a007;
-  a007=cos(a004);
+  a007=NNOSC_M(cos)(a004);
   a224=(a010*a007);
   a201=(a131*a224);
   a006=(a122*a007);
   a201=(a201+a006);
-  a004=sin(a004);
+  a004=NNOSC_M(sin)(a004);
   a006=(a129*a004);
   a201=(a201-a006);
   a006=(a003*a201);
@@ -5854,12 +5866,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][141]=a015;
   if (res[0]!=0) res[0][142]=a065;
   if (res[0]!=0) res[0][143]=a048;
-  a048=cos(a002);
+  a048=NNOSC_M(cos)(a002);
   a065=(a010*a048);
   a015=(a138*a065);
   a150=(a132*a048);
   a015=(a015+a150);
-  a002=sin(a002);
+  a002=NNOSC_M(sin)(a002);
   a150=(a136*a002);
   a015=(a015-a150);
   a150=(a001*a015);
@@ -6376,12 +6388,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][177]=a163;
   if (res[0]!=0) res[0][178]=a034;
   if (res[0]!=0) res[0][179]=a223;
-  a223=cos(a000);
+  a223=NNOSC_M(cos)(a000);
   a034=(a010*a223);
   a163=(a140*a034);
   a129=(a142*a223);
   a163=(a163-a129);
-  a000=sin(a000);
+  a000=NNOSC_M(sin)(a000);
   a129=(a137*a000);
   a163=(a163-a129);
   a129=(a044*a163);
@@ -6789,18 +6801,18 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a084, a085, a086, a087, a088, a089, a090, a091, a092, a093, a094, a095;
   casadi_real a096, a097, a098, a099, a100, a101, a102, a103, a104, a105, a106;
   a000=arg[0]? arg[0][0] : 0;
-  a001=sin(a000);
+  a001=NNOSC_M(sin)(a000);
   a002=arg[0]? arg[0][1] : 0;
-  a003=cos(a002);
+  a003=NNOSC_M(cos)(a002);
   a004=(a001*a003);
-  a000=cos(a000);
+  a000=NNOSC_M(cos)(a000);
   a005=2.2204460492503131e-16;
-  a002=sin(a002);
+  a002=NNOSC_M(sin)(a002);
   a006=(a005*a002);
   a007=(a000*a006);
   a004=(a004+a007);
   a007=arg[0]? arg[0][2] : 0;
-  a008=cos(a007);
+  a008=NNOSC_M(cos)(a007);
   a009=(a004*a008);
   a010=(a005*a003);
   a011=(a000*a010);
@@ -6809,23 +6821,23 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a013=(a002+a013);
   a014=(a001*a013);
   a011=(a011-a014);
-  a007=sin(a007);
+  a007=NNOSC_M(sin)(a007);
   a014=(a011*a007);
   a009=(a009+a014);
   a014=arg[0]? arg[0][3] : 0;
-  a015=cos(a014);
+  a015=NNOSC_M(cos)(a014);
   a016=(a009*a015);
   a017=(a011*a008);
   a018=(a004*a007);
   a017=(a017-a018);
-  a014=sin(a014);
+  a014=NNOSC_M(sin)(a014);
   a018=(a005*a014);
   a019=(a017*a018);
   a020=(a000*a014);
   a019=(a019+a020);
   a016=(a016+a019);
   a019=arg[0]? arg[0][4] : 0;
-  a020=cos(a019);
+  a020=NNOSC_M(cos)(a019);
   a021=(a016*a020);
   a022=(a005*a015);
   a023=(a017*a022);
@@ -6835,7 +6847,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a024=(a014+a024);
   a025=(a009*a024);
   a023=(a023-a025);
-  a019=sin(a019);
+  a019=NNOSC_M(sin)(a019);
   a025=(a005*a019);
   a026=(a023*a025);
   a027=(a005*a000);
@@ -6844,7 +6856,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a026=(a026+a028);
   a021=(a021+a026);
   a026=arg[0]? arg[0][5] : 0;
-  a028=cos(a026);
+  a028=NNOSC_M(cos)(a026);
   a029=(a021*a028);
   a030=(a005*a020);
   a031=(a023*a030);
@@ -6854,7 +6866,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a032=(a019+a032);
   a033=(a016*a032);
   a031=(a031-a033);
-  a026=sin(a026);
+  a026=NNOSC_M(sin)(a026);
   a033=(a005*a026);
   a034=(a031*a033);
   a035=(a005*a027);

@@ -13,6 +13,18 @@
 #define casadi_real double
 #endif
 
+/* Math calls in the precision of casadi_real: NNOSC_M(sin) is sinf when
+ * casadi_real is float, sin when it is double. */
+#define NNOSC_CAT_(a, b) a##b
+#define NNOSC_CAT(a, b) NNOSC_CAT_(a, b)
+#define NNOSC_REAL_IS_double 0
+#define NNOSC_REAL_IS_float 1
+#if NNOSC_CAT(NNOSC_REAL_IS_, casadi_real)
+#define NNOSC_M(fn) fn##f
+#else
+#define NNOSC_M(fn) fn
+#endif
+
 #ifndef casadi_int
 #define casadi_int long long int
 #endif
@@ -69,13 +81,13 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a096, a097, a098, a099, a100, a101, a102, a103, a104;
   a000=1.4917622692678379e-16;
   a001=arg[0]? arg[0][0] : 0;
-  a002=cos(a001);
+  a002=NNOSC_M(cos)(a001);
   a003=arg[0]? arg[0][1] : 0;
-  a004=cos(a003);
+  a004=NNOSC_M(cos)(a003);
   a005=(a002*a004);
-  a001=sin(a001);
+  a001=NNOSC_M(sin)(a001);
   a006=2.2204460492503131e-16;
-  a003=sin(a003);
+  a003=NNOSC_M(sin)(a003);
   a007=(a006*a003);
   a008=(a001*a007);
   a005=(a005-a008);
@@ -114,12 +126,12 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a007=(a022*a023);
   a024=2.0299999999999999e-02;
   a025=arg[0]? arg[0][2] : 0;
-  a026=cos(a025);
+  a026=NNOSC_M(cos)(a025);
   a027=(a023*a026);
   a017=(a002*a017);
   a015=(a001*a015);
   a017=(a017-a015);
-  a025=sin(a025);
+  a025=NNOSC_M(sin)(a025);
   a015=(a017*a025);
   a027=(a027+a015);
   a015=(a024*a027);
@@ -165,16 +177,16 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a017=(a017+a039);
   a013=(a013+a017);
   a017=arg[0]? arg[0][3] : 0;
-  a039=cos(a017);
+  a039=NNOSC_M(cos)(a017);
   a040=(a027*a039);
-  a017=sin(a017);
+  a017=NNOSC_M(sin)(a017);
   a041=(a006*a017);
   a042=(a029*a041);
   a043=(a002*a017);
   a042=(a042+a043);
   a040=(a040+a042);
   a042=arg[0]? arg[0][4] : 0;
-  a043=cos(a042);
+  a043=NNOSC_M(cos)(a042);
   a044=(a040*a043);
   a045=(a006*a039);
   a046=(a029*a045);
@@ -184,14 +196,14 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a047=(a017+a047);
   a048=(a027*a047);
   a046=(a046-a048);
-  a042=sin(a042);
+  a042=NNOSC_M(sin)(a042);
   a048=(a006*a042);
   a049=(a046*a048);
   a050=(a030*a042);
   a049=(a049+a050);
   a044=(a044+a049);
   a049=arg[0]? arg[0][5] : 0;
-  a050=cos(a049);
+  a050=NNOSC_M(cos)(a049);
   a051=(a044*a050);
   a052=(a006*a043);
   a053=(a046*a052);
@@ -201,7 +213,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a054=(a042+a054);
   a055=(a040*a054);
   a053=(a053-a055);
-  a049=sin(a049);
+  a049=NNOSC_M(sin)(a049);
   a055=(a006*a049);
   a056=(a053*a055);
   a057=(a006*a030);
@@ -1110,18 +1122,18 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a004=(a002*a003);
   a004=(a000+a004);
   a005=arg[0]? arg[0][0] : 0;
-  a006=cos(a005);
+  a006=NNOSC_M(cos)(a005);
   a007=(a004*a006);
   a008=arg[0]? arg[0][1] : 0;
-  a009=cos(a008);
+  a009=NNOSC_M(cos)(a008);
   a010=(a009*a003);
   a011=(a002*a009);
   a012=(a011*a006);
-  a013=sin(a008);
+  a013=NNOSC_M(sin)(a008);
   a014=4.9303806576313238e-32;
   a015=(a014*a013);
   a015=(a013+a015);
-  a016=sin(a005);
+  a016=NNOSC_M(sin)(a005);
   a017=(a015*a016);
   a012=(a012-a017);
   a017=(a010*a012);
@@ -1143,9 +1155,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a023=(a022*a006);
   a024=(a021*a023);
   a020=(a020-a024);
-  a024=cos(a005);
+  a024=NNOSC_M(cos)(a005);
   a025=(a024*a009);
-  a005=sin(a005);
+  a005=NNOSC_M(sin)(a005);
   a026=(a005*a019);
   a025=(a025-a026);
   a026=(a025*a017);
@@ -1177,9 +1189,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a019=(a032*a033);
   a034=2.0299999999999999e-02;
   a035=arg[0]? arg[0][2] : 0;
-  a036=cos(a035);
+  a036=NNOSC_M(cos)(a035);
   a037=(a036*a033);
-  a038=sin(a035);
+  a038=NNOSC_M(sin)(a035);
   a011=(a011*a016);
   a015=(a015*a006);
   a011=(a011+a015);
@@ -1249,11 +1261,11 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a043=(a043+a058);
   a020=(a020+a043);
   a043=arg[0]? arg[0][5] : 0;
-  a058=cos(a043);
+  a058=NNOSC_M(cos)(a043);
   a059=arg[0]? arg[0][4] : 0;
-  a060=cos(a059);
+  a060=NNOSC_M(cos)(a059);
   a061=arg[0]? arg[0][3] : 0;
-  a062=cos(a061);
+  a062=NNOSC_M(cos)(a061);
   a063=(a032*a004);
   a064=(a038*a063);
   a065=(a036*a010);
@@ -1262,7 +1274,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a066=(a039*a065);
   a066=(a064+a066);
   a067=(a062*a066);
-  a068=sin(a061);
+  a068=NNOSC_M(sin)(a061);
   a069=(a002*a068);
   a070=(a036*a063);
   a071=(a036*a017);
@@ -1292,7 +1304,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a079=(a032*a077);
   a079=(a067+a079);
   a080=(a060*a079);
-  a081=sin(a059);
+  a081=NNOSC_M(sin)(a059);
   a082=(a002*a081);
   a083=(a074*a072);
   a084=(a062*a076);
@@ -1313,7 +1325,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a086=(a086+a088);
   a080=(a080+a086);
   a086=(a058*a080);
-  a088=sin(a043);
+  a088=NNOSC_M(sin)(a043);
   a089=(a002*a088);
   a090=(a002*a060);
   a091=(a090*a085);
@@ -2644,10 +2656,10 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a217=(a126*a217);
   a193=(a193+a217);
   if (res[0]!=0) res[0][5]=a193;
-  a193=cos(a008);
+  a193=NNOSC_M(cos)(a008);
   a217=(a003*a193);
   a208=(a025*a217);
-  a008=sin(a008);
+  a008=NNOSC_M(sin)(a008);
   a050=(a024*a008);
   a179=(a002*a193);
   a057=(a005*a179);
@@ -3971,9 +3983,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a256=(a126*a256);
   a112=(a112+a256);
   if (res[0]!=0) res[0][11]=a112;
-  a112=cos(a035);
+  a112=NNOSC_M(cos)(a035);
   a256=(a031*a112);
-  a035=sin(a035);
+  a035=NNOSC_M(sin)(a035);
   a227=(a029*a035);
   a256=(a256-a227);
   a227=(a034*a256);
@@ -5184,12 +5196,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a177=(a126*a177);
   a171=(a171+a177);
   if (res[0]!=0) res[0][17]=a171;
-  a171=cos(a061);
+  a171=NNOSC_M(cos)(a061);
   a177=(a002*a171);
   a251=(a047*a177);
   a010=(a024*a171);
   a251=(a251+a010);
-  a061=sin(a061);
+  a061=NNOSC_M(sin)(a061);
   a010=(a045*a061);
   a251=(a251-a010);
   a010=(a067*a251);
@@ -5958,12 +5970,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a221=(a126*a221);
   a154=(a154+a221);
   if (res[0]!=0) res[0][23]=a154;
-  a154=cos(a059);
+  a154=NNOSC_M(cos)(a059);
   a221=(a002*a154);
   a029=(a144*a221);
   a075=(a048*a154);
   a029=(a029+a075);
-  a059=sin(a059);
+  a059=NNOSC_M(sin)(a059);
   a075=(a142*a059);
   a029=(a029-a075);
   a075=(a080*a029);
@@ -6482,12 +6494,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a221=(a126*a221);
   a059=(a059+a221);
   if (res[0]!=0) res[0][29]=a059;
-  a059=cos(a043);
+  a059=NNOSC_M(cos)(a043);
   a221=(a002*a059);
   a084=(a146*a221);
   a120=(a148*a059);
   a084=(a084-a120);
-  a043=sin(a043);
+  a043=NNOSC_M(sin)(a043);
   a120=(a143*a043);
   a084=(a084-a120);
   a120=(a086*a084);
@@ -6896,13 +6908,13 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a000=arg[1]? arg[1][1] : 0;
   a001=1.4917622692678379e-16;
   a002=arg[0]? arg[0][0] : 0;
-  a003=cos(a002);
+  a003=NNOSC_M(cos)(a002);
   a004=arg[0]? arg[0][1] : 0;
-  a005=cos(a004);
+  a005=NNOSC_M(cos)(a004);
   a006=(a003*a005);
-  a002=sin(a002);
+  a002=NNOSC_M(sin)(a002);
   a007=2.2204460492503131e-16;
-  a004=sin(a004);
+  a004=NNOSC_M(sin)(a004);
   a008=(a007*a004);
   a009=(a002*a008);
   a006=(a006-a009);
@@ -6934,12 +6946,12 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a008=(a018*a019);
   a020=2.0299999999999999e-02;
   a021=arg[0]? arg[0][2] : 0;
-  a022=cos(a021);
+  a022=NNOSC_M(cos)(a021);
   a023=(a019*a022);
   a014=(a003*a014);
   a012=(a002*a012);
   a014=(a014-a012);
-  a021=sin(a021);
+  a021=NNOSC_M(sin)(a021);
   a012=(a014*a021);
   a023=(a023+a012);
   a012=(a020*a023);
@@ -6985,16 +6997,16 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a030=(a030+a038);
   a010=(a010+a030);
   a030=arg[0]? arg[0][3] : 0;
-  a038=cos(a030);
+  a038=NNOSC_M(cos)(a030);
   a039=(a023*a038);
-  a030=sin(a030);
+  a030=NNOSC_M(sin)(a030);
   a040=(a007*a030);
   a041=(a025*a040);
   a042=(a003*a030);
   a041=(a041+a042);
   a039=(a039+a041);
   a041=arg[0]? arg[0][4] : 0;
-  a042=cos(a041);
+  a042=NNOSC_M(cos)(a041);
   a043=(a039*a042);
   a044=(a007*a038);
   a045=(a025*a044);
@@ -7004,14 +7016,14 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a046=(a030+a046);
   a047=(a023*a046);
   a045=(a045-a047);
-  a041=sin(a041);
+  a041=NNOSC_M(sin)(a041);
   a047=(a007*a041);
   a048=(a045*a047);
   a049=(a026*a041);
   a048=(a048+a049);
   a043=(a043+a048);
   a048=arg[0]? arg[0][5] : 0;
-  a049=cos(a048);
+  a049=NNOSC_M(cos)(a048);
   a050=(a043*a049);
   a051=(a007*a042);
   a052=(a045*a051);
@@ -7021,7 +7033,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a053=(a041+a053);
   a054=(a039*a053);
   a052=(a052-a054);
-  a048=sin(a048);
+  a048=NNOSC_M(sin)(a048);
   a054=(a007*a048);
   a055=(a052*a054);
   a056=(a007*a026);

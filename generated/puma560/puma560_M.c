@@ -13,6 +13,18 @@
 #define casadi_real double
 #endif
 
+/* Math calls in the precision of casadi_real: NNOSC_M(sin) is sinf when
+ * casadi_real is float, sin when it is double. */
+#define NNOSC_CAT_(a, b) a##b
+#define NNOSC_CAT(a, b) NNOSC_CAT_(a, b)
+#define NNOSC_REAL_IS_double 0
+#define NNOSC_REAL_IS_float 1
+#if NNOSC_CAT(NNOSC_REAL_IS_, casadi_real)
+#define NNOSC_M(fn) fn##f
+#else
+#define NNOSC_M(fn) fn
+#endif
+
 #ifndef casadi_int
 #define casadi_int long long int
 #endif
@@ -66,7 +78,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a48, a49, a50, a51, a52, a53, a54, a55, a56;
   a00=3.4999999999999998e-01;
   a01=arg[0]? arg[0][1] : 0;
-  a02=sin(a01);
+  a02=NNOSC_M(sin)(a01);
   a03=1.3000000000000000e-01;
   a04=6.6000000000000003e-02;
   a05=1.8000000000000000e-03;
@@ -74,12 +86,12 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a07=2.1999999999999998e-04;
   a08=2.4424906541753442e-20;
   a09=arg[0]? arg[0][5] : 0;
-  a10=sin(a09);
+  a10=NNOSC_M(sin)(a09);
   a11=(a08*a10);
   a12=2.2204460492503131e-16;
   a13=(a12*a10);
   a14=(a11*a13);
-  a09=cos(a09);
+  a09=NNOSC_M(cos)(a09);
   a08=(a08*a09);
   a15=(a12*a09);
   a16=(a08*a15);
@@ -109,10 +121,10 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a06=(a06-a21);
   a14=(a07+a06);
   a20=arg[0]? arg[0][4] : 0;
-  a18=sin(a20);
+  a18=NNOSC_M(sin)(a20);
   a22=(a12*a18);
   a23=(a22*a07);
-  a20=cos(a20);
+  a20=NNOSC_M(cos)(a20);
   a24=(a12*a20);
   a11=(a11*a09);
   a25=4.9303806576313238e-32;
@@ -124,7 +136,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a10=(a16*a10);
   a09=(a17*a09);
   a10=(a10-a09);
-  a09=(2.*a10);
+  a09=(((casadi_real)2.)*a10);
   a08=(a08-a09);
   a23=(a23+a08);
   a08=(a23*a22);
@@ -137,7 +149,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a27=(a27-a17);
   a17=1.6180545275727646e-20;
   a27=(a27-a17);
-  a17=(2.*a27);
+  a17=(((casadi_real)2.)*a27);
   a26=(a26-a17);
   a09=(a09+a26);
   a26=(a09*a24);
@@ -202,10 +214,10 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a05=(a05-a13);
   a30=(a14+a05);
   a08=arg[0]? arg[0][3] : 0;
-  a32=sin(a08);
+  a32=NNOSC_M(sin)(a08);
   a33=(a12*a32);
   a34=(a33*a14);
-  a08=cos(a08);
+  a08=NNOSC_M(cos)(a08);
   a35=(a12*a08);
   a23=(a23*a20);
   a09=(a09*a26);
@@ -229,7 +241,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a09=(a09*a26);
   a09=(a09*a28);
   a37=(a37-a09);
-  a09=(2.*a37);
+  a09=(((casadi_real)2.)*a37);
   a36=(a36+a09);
   a34=(a34+a36);
   a36=(a34*a33);
@@ -247,7 +259,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a06=(a06*a16);
   a06=(a06*a28);
   a39=(a39-a06);
-  a06=(2.*a39);
+  a06=(((casadi_real)2.)*a39);
   a38=(a38+a06);
   a09=(a09+a38);
   a38=(a09*a35);
@@ -326,9 +338,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a43=(a43-a31);
   a36=(a04+a43);
   a44=arg[0]? arg[0][2] : 0;
-  a45=sin(a44);
+  a45=NNOSC_M(sin)(a44);
   a04=(a45*a04);
-  a44=cos(a44);
+  a44=NNOSC_M(cos)(a44);
   a34=(a34*a08);
   a09=(a09*a42);
   a34=(a34-a09);
@@ -386,7 +398,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a15=(a15+a52);
   a03=(a03-a15);
   a03=(a02*a03);
-  a01=cos(a01);
+  a01=NNOSC_M(cos)(a01);
   a04=(a04*a44);
   a34=(a34*a45);
   a04=(a04-a34);
@@ -404,7 +416,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a53=(a30*a41);
   a53=(a53*a07);
   a52=(a52+a53);
-  a53=(2.*a52);
+  a53=(((casadi_real)2.)*a52);
   a54=(a53*a44);
   a55=-1.6320278461989800e-17;
   a38=(a38*a33);
@@ -418,7 +430,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a30=(a30*a23);
   a30=(a30*a07);
   a55=(a55-a30);
-  a30=(2.*a55);
+  a30=(((casadi_real)2.)*a55);
   a07=(a30*a45);
   a54=(a54-a07);
   a07=(a44*a52);
@@ -889,7 +901,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][34]=a000;
   if (res[0]!=0) res[0][35]=a000;
   a001=arg[0]? arg[0][1] : 0;
-  a002=sin(a001);
+  a002=NNOSC_M(sin)(a001);
   a003=1.3000000000000000e-01;
   a004=6.6000000000000003e-02;
   a005=1.8000000000000000e-03;
@@ -897,12 +909,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a007=2.1999999999999998e-04;
   a008=2.4424906541753442e-20;
   a009=arg[0]? arg[0][5] : 0;
-  a010=sin(a009);
+  a010=NNOSC_M(sin)(a009);
   a011=(a008*a010);
   a012=2.2204460492503131e-16;
   a013=(a012*a010);
   a014=(a011*a013);
-  a015=cos(a009);
+  a015=NNOSC_M(cos)(a009);
   a016=(a008*a015);
   a017=(a012*a015);
   a018=(a016*a017);
@@ -932,10 +944,10 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a006=(a006-a024);
   a014=(a007+a006);
   a023=arg[0]? arg[0][4] : 0;
-  a020=sin(a023);
+  a020=NNOSC_M(sin)(a023);
   a025=(a012*a020);
   a026=(a025*a007);
-  a027=cos(a023);
+  a027=NNOSC_M(cos)(a023);
   a028=(a012*a027);
   a029=(a011*a015);
   a030=4.9303806576313238e-32;
@@ -947,7 +959,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a033=(a021*a031);
   a034=(a019*a015);
   a033=(a033-a034);
-  a034=(2.*a033);
+  a034=(((casadi_real)2.)*a033);
   a032=(a032-a034);
   a026=(a026+a032);
   a032=(a026*a025);
@@ -960,7 +972,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a036=(a036-a037);
   a037=1.6180545275727646e-20;
   a036=(a036-a037);
-  a037=(2.*a036);
+  a037=(((casadi_real)2.)*a036);
   a035=(a035-a037);
   a034=(a034+a035);
   a035=(a034*a028);
@@ -1025,10 +1037,10 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a005=(a005-a044);
   a049=(a014+a005);
   a032=arg[0]? arg[0][3] : 0;
-  a050=sin(a032);
+  a050=NNOSC_M(sin)(a032);
   a051=(a012*a050);
   a052=(a051*a014);
-  a053=cos(a032);
+  a053=NNOSC_M(cos)(a032);
   a054=(a012*a053);
   a055=(a026*a027);
   a056=(a034*a037);
@@ -1052,7 +1064,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a060=(a056*a037);
   a061=(a060*a045);
   a059=(a059-a061);
-  a061=(2.*a059);
+  a061=(((casadi_real)2.)*a059);
   a058=(a058+a061);
   a052=(a052+a058);
   a058=(a052*a051);
@@ -1070,7 +1082,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a064=(a040*a041);
   a065=(a064*a045);
   a063=(a063-a065);
-  a065=(2.*a063);
+  a065=(((casadi_real)2.)*a063);
   a062=(a062+a065);
   a061=(a061+a062);
   a062=(a061*a054);
@@ -1149,9 +1161,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a077=(a077-a071);
   a058=(a004+a077);
   a078=arg[0]? arg[0][2] : 0;
-  a079=sin(a078);
+  a079=NNOSC_M(sin)(a078);
   a080=(a079*a004);
-  a081=cos(a078);
+  a081=NNOSC_M(cos)(a078);
   a082=(a052*a053);
   a083=(a061*a076);
   a082=(a082-a083);
@@ -1208,7 +1220,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a094=(a058*a094);
   a043=(a043+a094);
   a003=(a003-a043);
-  a094=cos(a001);
+  a094=NNOSC_M(cos)(a001);
   a095=(a003*a094);
   a096=(a080*a081);
   a097=(a085*a079);
@@ -1216,12 +1228,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a097=(a058*a074);
   a098=(a097*a086);
   a096=(a096-a098);
-  a098=sin(a001);
+  a098=NNOSC_M(sin)(a001);
   a099=(a096*a098);
   a095=(a095-a099);
   a095=(a002*a095);
   a003=(a002*a003);
-  a001=cos(a001);
+  a001=NNOSC_M(cos)(a001);
   a099=(a001*a096);
   a100=(a062*a053);
   a101=(a066*a076);
@@ -1233,7 +1245,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a101=(a049*a075);
   a102=(a101*a072);
   a100=(a100+a102);
-  a102=(2.*a100);
+  a102=(((casadi_real)2.)*a100);
   a103=(a102*a081);
   a104=-1.6320278461989800e-17;
   a105=(a062*a051);
@@ -1247,7 +1259,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a105=(a049*a067);
   a106=(a105*a072);
   a104=(a104-a106);
-  a106=(2.*a104);
+  a106=(((casadi_real)2.)*a104);
   a107=(a106*a079);
   a103=(a103-a107);
   a107=(a081*a100);
@@ -1310,7 +1322,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a110=(a110+a111);
   a089=(a089-a110);
   a093=(a093+a089);
-  a093=(2.*a093);
+  a093=(((casadi_real)2.)*a093);
   a089=(a012*a094);
   a089=(a099*a089);
   a111=(a012*a098);
@@ -1322,7 +1334,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a112=(a002+a112);
   a113=(a112*a109);
   a111=(a111-a113);
-  a111=(2.*a111);
+  a111=(((casadi_real)2.)*a111);
   a113=(a099*a098);
   a114=(a030*a094);
   a114=(a094+a114);
@@ -1530,9 +1542,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][69]=a000;
   if (res[0]!=0) res[0][70]=a000;
   if (res[0]!=0) res[0][71]=a000;
-  a148=cos(a078);
+  a148=NNOSC_M(cos)(a078);
   a004=(a004*a148);
-  a078=sin(a078);
+  a078=NNOSC_M(sin)(a078);
   a142=(a082*a078);
   a004=(a004-a142);
   a142=(a081*a004);
@@ -1576,13 +1588,13 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a085=(a085*a078);
   a082=(a082-a085);
   a004=(a004+a082);
-  a082=(2.*a086);
+  a082=(((casadi_real)2.)*a086);
   a085=(a082*a088);
   a085=(a058*a085);
   a085=(a004+a085);
-  a080=(2.*a074);
+  a080=(((casadi_real)2.)*a074);
   a103=(a080*a077);
-  a098=(2.*a086);
+  a098=(((casadi_real)2.)*a086);
   a094=(a098*a088);
   a103=(a103-a094);
   a103=(a058*a103);
@@ -1591,7 +1603,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a129=(a129-a085);
   a129=(a002*a129);
   a142=(a002*a142);
-  a074=(2.*a074);
+  a074=(((casadi_real)2.)*a074);
   a085=(a074*a077);
   a085=(a058*a085);
   a004=(a004+a085);
@@ -1635,9 +1647,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a088=(a110*a088);
   a102=(a102-a088);
   a102=(a001*a102);
-  a109=(2.*a109);
+  a109=(((casadi_real)2.)*a109);
   a142=(a109*a142);
-  a099=(2.*a099);
+  a099=(((casadi_real)2.)*a099);
   a100=(a099*a100);
   a142=(a142-a100);
   a142=(a003*a142);
@@ -1739,9 +1751,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][105]=a000;
   if (res[0]!=0) res[0][106]=a000;
   if (res[0]!=0) res[0][107]=a000;
-  a134=sin(a032);
+  a134=NNOSC_M(sin)(a032);
   a144=(a055*a134);
-  a032=cos(a032);
+  a032=NNOSC_M(cos)(a032);
   a122=(a014*a032);
   a144=(a144-a122);
   a122=(a050*a144);
@@ -1770,12 +1782,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a005=(a005-a103);
   a102=(a102+a005);
   a005=(a122-a102);
-  a103=(2.*a067);
+  a103=(((casadi_real)2.)*a067);
   a115=(a068*a100);
   a024=(a048*a114);
   a115=(a115+a024);
   a024=(a103*a115);
-  a149=(2.*a072);
+  a149=(((casadi_real)2.)*a072);
   a078=(a048*a032);
   a148=(a068*a134);
   a078=(a078+a148);
@@ -1783,9 +1795,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a024=(a024-a148);
   a024=(a049*a024);
   a005=(a005+a024);
-  a024=(2.*a067);
+  a024=(((casadi_real)2.)*a067);
   a148=(a024*a115);
-  a143=(2.*a075);
+  a143=(((casadi_real)2.)*a075);
   a142=(a030*a032);
   a142=(a032+a142);
   a139=(a068*a142);
@@ -1796,9 +1808,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a148=(a049*a148);
   a148=(a148-a122);
   a005=(a005-a148);
-  a122=(2.*a075);
+  a122=(((casadi_real)2.)*a075);
   a048=(a122*a139);
-  a130=(2.*a072);
+  a130=(((casadi_real)2.)*a072);
   a127=(a130*a078);
   a048=(a048+a127);
   a048=(a049*a048);
@@ -1838,7 +1850,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a127=(a081*a052);
   a061=(a061+a127);
   a127=(a082*a061);
-  a118=(2.*a091);
+  a118=(((casadi_real)2.)*a091);
   a088=(a087*a078);
   a077=(a118*a088);
   a127=(a127-a077);
@@ -1879,7 +1891,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a104=(a101*a078);
   a004=(a004+a104);
   a129=(a129-a004);
-  a004=(2.*a129);
+  a004=(((casadi_real)2.)*a129);
   a104=(a081*a004);
   a144=(a051*a144);
   a062=(a062*a114);
@@ -1897,7 +1909,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a063=(a105*a078);
   a059=(a059-a063);
   a144=(a144-a059);
-  a059=(2.*a144);
+  a059=(((casadi_real)2.)*a144);
   a063=(a079*a059);
   a104=(a104-a063);
   a063=(a081*a129);
@@ -1916,7 +1928,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a005=(a002*a005);
   a055=(a055+a148);
   a014=(a074*a077);
-  a063=(2.*a091);
+  a063=(((casadi_real)2.)*a091);
   a131=(a063*a088);
   a014=(a014+a131);
   a014=(a058*a014);
@@ -2000,7 +2012,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a144=4.1322314049586778e-01;
   a144=(a144*a075);
   a102=(a144*a102);
-  a090=(2.*a090);
+  a090=(((casadi_real)2.)*a090);
   a052=(a090*a052);
   a102=(a102+a052);
   a102=(a116*a102);
@@ -2157,16 +2169,16 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][141]=a000;
   if (res[0]!=0) res[0][142]=a000;
   if (res[0]!=0) res[0][143]=a000;
-  a032=(2.*a041);
-  a052=sin(a023);
+  a032=(((casadi_real)2.)*a041);
+  a052=NNOSC_M(sin)(a023);
   a042=(a042*a052);
   a032=(a032*a042);
-  a135=(2.*a045);
+  a135=(((casadi_real)2.)*a045);
   a138=(a047*a052);
   a135=(a135*a138);
   a032=(a032+a135);
   a032=(a040*a032);
-  a023=cos(a023);
+  a023=NNOSC_M(cos)(a023);
   a135=(a012*a023);
   a126=(a007*a135);
   a124=(a012*a052);
@@ -2203,7 +2215,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a004=(a023+a004);
   a047=(a047*a004);
   a115=(a115*a047);
-  a127=(2.*a041);
+  a127=(((casadi_real)2.)*a041);
   a127=(a127*a042);
   a115=(a115+a127);
   a115=(a040*a115);
@@ -2211,7 +2223,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a032=(a032-a148);
   a006=(a006*a037);
   a006=(a006*a047);
-  a047=(2.*a045);
+  a047=(((casadi_real)2.)*a045);
   a047=(a047*a138);
   a006=(a006+a047);
   a040=(a040*a006);
@@ -2252,7 +2264,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a060=(a060*a138);
   a056=(a056+a060);
   a057=(a057-a056);
-  a056=(2.*a057);
+  a056=(((casadi_real)2.)*a057);
   a041=(a041+a056);
   a006=(a006+a041);
   a041=(a051*a006);
@@ -2275,7 +2287,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a064=(a064*a138);
   a045=(a045+a064);
   a007=(a007-a045);
-  a045=(2.*a007);
+  a045=(((casadi_real)2.)*a007);
   a060=(a060+a045);
   a056=(a056+a060);
   a060=(a054*a056);
@@ -2397,7 +2409,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a101=(a101*a029);
   a006=(a006+a101);
   a086=(a086-a006);
-  a006=(2.*a086);
+  a006=(((casadi_real)2.)*a086);
   a101=(a081*a006);
   a060=(a051*a060);
   a045=(a054*a045);
@@ -2411,7 +2423,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a105=(a105*a029);
   a072=(a072-a105);
   a060=(a060-a072);
-  a072=(2.*a060);
+  a072=(((casadi_real)2.)*a060);
   a105=(a079*a072);
   a101=(a101-a105);
   a105=(a081*a086);
@@ -2552,7 +2564,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a064=4.6079999999999958e-03;
   a064=(a064*a037);
   a064=(a064*a069);
-  a068=(2.*a068);
+  a068=(((casadi_real)2.)*a068);
   a068=(a068*a139);
   a064=(a064-a068);
   a043=(a043*a064);
@@ -2719,13 +2731,13 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][177]=a022;
   if (res[0]!=0) res[0][178]=a000;
   if (res[0]!=0) res[0][179]=a000;
-  a022=cos(a009);
+  a022=NNOSC_M(cos)(a009);
   a057=(a008*a022);
   a086=(a013*a057);
   a124=(a012*a022);
   a140=(a011*a124);
   a086=(a086+a140);
-  a009=sin(a009);
+  a009=NNOSC_M(sin)(a009);
   a008=(a008*a009);
   a140=(a017*a008);
   a046=(a012*a009);
@@ -2762,7 +2774,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a009=(a019*a009);
   a015=(a015-a009);
   a022=(a022-a015);
-  a015=(2.*a022);
+  a015=(((casadi_real)2.)*a022);
   a016=(a016-a015);
   a015=(a025*a086);
   a016=(a016-a015);
@@ -2777,7 +2789,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a017=(a017+a021);
   a013=(a013-a017);
   a017=(-a013);
-  a017=(2.*a017);
+  a017=(((casadi_real)2.)*a017);
   a031=(a031-a017);
   a009=(a009+a031);
   a031=(a028*a009);
@@ -2819,7 +2831,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a018=(a025*a013);
   a046=(a046+a018);
   a021=(a021-a046);
-  a046=(2.*a021);
+  a046=(((casadi_real)2.)*a021);
   a009=(a009+a046);
   a017=(a017+a009);
   a009=(a051*a017);
@@ -2832,7 +2844,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a019=(a027*a013);
   a057=(a057-a019);
   a031=(a031-a057);
-  a057=(2.*a031);
+  a057=(((casadi_real)2.)*a031);
   a018=(a018+a057);
   a046=(a046+a018);
   a018=(a054*a046);
@@ -2887,7 +2899,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a019=(a051*a031);
   a015=(a015-a019);
   a009=(a009-a015);
-  a015=(2.*a009);
+  a015=(((casadi_real)2.)*a009);
   a019=(a081*a015);
   a018=(a051*a018);
   a057=(a054*a057);
@@ -2896,7 +2908,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a124=(a076*a021);
   a057=(a057+a124);
   a018=(a018-a057);
-  a057=(2.*a018);
+  a057=(((casadi_real)2.)*a018);
   a124=(a079*a057);
   a019=(a019-a124);
   a124=(a081*a009);

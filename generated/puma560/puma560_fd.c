@@ -13,6 +13,18 @@
 #define casadi_real double
 #endif
 
+/* Math calls in the precision of casadi_real: NNOSC_M(sin) is sinf when
+ * casadi_real is float, sin when it is double. */
+#define NNOSC_CAT_(a, b) a##b
+#define NNOSC_CAT(a, b) NNOSC_CAT_(a, b)
+#define NNOSC_REAL_IS_double 0
+#define NNOSC_REAL_IS_float 1
+#if NNOSC_CAT(NNOSC_REAL_IS_, casadi_real)
+#define NNOSC_M(fn) fn##f
+#else
+#define NNOSC_M(fn) fn
+#endif
+
 #ifndef casadi_int
 #define casadi_int long long int
 #endif
@@ -85,7 +97,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a005=-3.9999999999999994e+02;
   a006=casadi_sq(a002);
   a006=(a005*a006);
-  a006=exp(a006);
+  a006=NNOSC_M(exp)(a006);
   a004=(a004*a006);
   a003=(a003+a004);
   a004=casadi_sign(a002);
@@ -93,8 +105,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a001=(a001+a003);
   a000=(a000-a001);
   a001=arg[0]? arg[0][1] : 0;
-  a003=sin(a001);
-  a001=cos(a001);
+  a003=NNOSC_M(sin)(a001);
+  a001=NNOSC_M(cos)(a001);
   a004=(a001*a002);
   a006=5.3900000000000003e-01;
   a007=arg[1]? arg[1][1] : 0;
@@ -132,9 +144,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a011=(a009*a017);
   a014=(a014-a011);
   a011=arg[0]? arg[0][2] : 0;
-  a012=cos(a011);
+  a012=NNOSC_M(cos)(a011);
   a019=(a012*a004);
-  a011=sin(a011);
+  a011=NNOSC_M(sin)(a011);
   a020=(a011*a002);
   a019=(a019-a020);
   a020=-1.6320278461989800e-17;
@@ -183,12 +195,12 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a037=(a037+a039);
   a031=(a031+a037);
   a037=arg[0]? arg[0][3] : 0;
-  a039=cos(a037);
+  a039=NNOSC_M(cos)(a037);
   a040=(a008*a039);
   a041=(a040*a019);
   a042=(a039*a024);
   a041=(a041-a042);
-  a037=sin(a037);
+  a037=NNOSC_M(sin)(a037);
   a042=4.9303806576313238e-32;
   a043=(a042*a037);
   a043=(a037+a043);
@@ -262,12 +274,12 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a065=(a065-a067);
   a060=(a060+a065);
   a065=arg[0]? arg[0][4] : 0;
-  a067=cos(a065);
+  a067=NNOSC_M(cos)(a065);
   a068=(a008*a067);
   a069=(a068*a041);
   a070=(a067*a048);
   a069=(a069+a070);
-  a065=sin(a065);
+  a065=NNOSC_M(sin)(a065);
   a070=(a042*a065);
   a070=(a065+a070);
   a071=(a070*a057);
@@ -307,12 +319,12 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a085=(a085-a087);
   a076=(a076+a085);
   a085=arg[0]? arg[0][5] : 0;
-  a087=cos(a085);
+  a087=NNOSC_M(cos)(a085);
   a088=(a008*a087);
   a089=(a088*a069);
   a090=(a087*a075);
   a089=(a089-a090);
-  a085=sin(a085);
+  a085=NNOSC_M(sin)(a085);
   a042=(a042*a085);
   a042=(a085+a042);
   a090=(a067*a057);
@@ -478,7 +490,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a137=4.2722262000000000e-01;
   a138=casadi_sq(a074);
   a138=(a005*a138);
-  a138=exp(a138);
+  a138=NNOSC_M(exp)(a138);
   a137=(a137*a138);
   a135=(a135+a137);
   a074=casadi_sign(a074);
@@ -509,7 +521,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a080=2.7721989000000002e-01;
   a137=casadi_sq(a093);
   a137=(a005*a137);
-  a137=exp(a137);
+  a137=NNOSC_M(exp)(a137);
   a080=(a080*a137);
   a135=(a135+a080);
   a093=casadi_sign(a093);
@@ -954,7 +966,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a155=5.3415570999999995e-01;
   a156=casadi_sq(a047);
   a156=(a005*a156);
-  a156=exp(a156);
+  a156=NNOSC_M(exp)(a156);
   a155=(a155*a156);
   a153=(a153+a155);
   a047=casadi_sign(a047);
@@ -1508,7 +1520,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a099=3.1820982750000000e+00;
   a110=casadi_sq(a023);
   a110=(a005*a110);
-  a110=exp(a110);
+  a110=NNOSC_M(exp)(a110);
   a099=(a099*a110);
   a141=(a141+a099);
   a023=casadi_sign(a023);
@@ -1799,7 +1811,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a099=5.3098887499999998e+00;
   a110=casadi_sq(a007);
   a005=(a005*a110);
-  a005=exp(a005);
+  a005=NNOSC_M(exp)(a005);
   a099=(a099*a005);
   a089=(a089+a099);
   a007=casadi_sign(a007);
@@ -2401,7 +2413,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][4]=a000;
   if (res[0]!=0) res[0][5]=a000;
   a000=arg[0]? arg[0][1] : 0;
-  a001=cos(a000);
+  a001=NNOSC_M(cos)(a000);
   a002=arg[1]? arg[1][0] : 0;
   a003=(a001*a002);
   a004=5.3900000000000003e-01;
@@ -2418,7 +2430,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a010=(a010-a012);
   a012=(a008*a010);
   a013=1.1832000000000000e+00;
-  a014=sin(a000);
+  a014=NNOSC_M(sin)(a000);
   a015=(a014*a002);
   a011=(a011*a015);
   a016=6.8000000000000005e-02;
@@ -2441,9 +2453,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a020=(a007*a018);
   a012=(a012-a020);
   a020=arg[0]? arg[0][2] : 0;
-  a010=cos(a020);
+  a010=NNOSC_M(cos)(a020);
   a022=(a010*a003);
-  a023=sin(a020);
+  a023=NNOSC_M(sin)(a020);
   a024=(a023*a015);
   a022=(a022-a024);
   a024=-1.6320278461989800e-17;
@@ -2492,12 +2504,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a045=(a045+a048);
   a035=(a035+a045);
   a045=arg[0]? arg[0][3] : 0;
-  a048=cos(a045);
+  a048=NNOSC_M(cos)(a045);
   a049=(a006*a048);
   a050=(a049*a022);
   a051=(a048*a028);
   a050=(a050-a051);
-  a051=sin(a045);
+  a051=NNOSC_M(sin)(a045);
   a052=4.9303806576313238e-32;
   a053=(a052*a051);
   a053=(a051+a053);
@@ -2571,12 +2583,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a080=(a080-a083);
   a070=(a070+a080);
   a080=arg[0]? arg[0][4] : 0;
-  a083=cos(a080);
+  a083=NNOSC_M(cos)(a080);
   a084=(a006*a083);
   a085=(a084*a050);
   a086=(a083*a058);
   a085=(a085+a086);
-  a086=sin(a080);
+  a086=NNOSC_M(sin)(a080);
   a087=(a052*a086);
   a087=(a086+a087);
   a088=(a087*a077);
@@ -2616,12 +2628,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a102=(a102-a104);
   a093=(a093+a102);
   a102=arg[0]? arg[0][5] : 0;
-  a104=cos(a102);
+  a104=NNOSC_M(cos)(a102);
   a105=(a006*a104);
   a106=(a105*a085);
   a107=(a104*a092);
   a106=(a106-a107);
-  a107=sin(a102);
+  a107=NNOSC_M(sin)(a102);
   a108=(a052*a107);
   a108=(a107+a108);
   a109=(a083*a077);
@@ -2788,7 +2800,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a173=-3.9999999999999994e+02;
   a174=casadi_sq(a091);
   a174=(a173*a174);
-  a174=exp(a174);
+  a174=NNOSC_M(exp)(a174);
   a172=(a172*a174);
   a171=(a171+a172);
   a172=casadi_sign(a091);
@@ -2819,7 +2831,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a179=2.7721989000000002e-01;
   a180=casadi_sq(a112);
   a180=(a173*a180);
-  a180=exp(a180);
+  a180=NNOSC_M(exp)(a180);
   a179=(a179*a180);
   a178=(a178+a179);
   a179=casadi_sign(a112);
@@ -3264,7 +3276,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a265=5.3415570999999995e-01;
   a266=casadi_sq(a057);
   a266=(a173*a266);
-  a266=exp(a266);
+  a266=NNOSC_M(exp)(a266);
   a265=(a265*a266);
   a264=(a264+a265);
   a265=casadi_sign(a057);
@@ -3818,7 +3830,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a344=3.1820982750000000e+00;
   a345=casadi_sq(a027);
   a345=(a173*a345);
-  a345=exp(a345);
+  a345=NNOSC_M(exp)(a345);
   a344=(a344*a345);
   a343=(a343+a344);
   a344=casadi_sign(a027);
@@ -4109,7 +4121,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a385=5.3098887499999998e+00;
   a386=casadi_sq(a005);
   a386=(a173*a386);
-  a386=exp(a386);
+  a386=NNOSC_M(exp)(a386);
   a385=(a385*a386);
   a384=(a384+a385);
   a385=casadi_sign(a005);
@@ -4199,10 +4211,10 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a372=(a372-a383);
   a339=(a366*a372);
   a012=(a012+a339);
-  a339=cos(a000);
+  a339=NNOSC_M(cos)(a000);
   a346=(a012*a339);
   a248=2.3750999999999998e-02;
-  a000=sin(a000);
+  a000=NNOSC_M(sin)(a000);
   a298=(a002*a000);
   a248=(a248*a298);
   a319=2.6917800000000003e-01;
@@ -5100,7 +5112,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a248=1.2991803250000002e+01;
   a319=casadi_sq(a002);
   a173=(a173*a319);
-  a173=exp(a173);
+  a173=NNOSC_M(exp)(a173);
   a248=(a248*a173);
   a293=(a293+a248);
   a002=casadi_sign(a002);
@@ -5412,9 +5424,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a437=(a437+a428);
   a437=(-a437);
   if (res[0]!=0) res[0][11]=a437;
-  a437=cos(a020);
+  a437=NNOSC_M(cos)(a020);
   a428=(a003*a437);
-  a020=sin(a020);
+  a020=NNOSC_M(sin)(a020);
   a000=(a015*a020);
   a428=(a428-a000);
   a000=(a026*a428);
@@ -6704,12 +6716,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a388=(a388+a319);
   a388=(-a388);
   if (res[0]!=0) res[0][17]=a388;
-  a388=sin(a045);
+  a388=NNOSC_M(sin)(a045);
   a319=(a028*a388);
   a020=(a006*a388);
   a298=(a022*a020);
   a319=(a319-a298);
-  a045=cos(a045);
+  a045=NNOSC_M(cos)(a045);
   a298=(a052*a045);
   a298=(a045+a298);
   a400=(a041*a298);
@@ -8416,12 +8428,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a090=(a090+a350);
   a090=(-a090);
   if (res[0]!=0) res[0][23]=a090;
-  a090=sin(a080);
+  a090=NNOSC_M(sin)(a080);
   a350=(a006*a090);
   a230=(a050*a350);
   a030=(a058*a090);
   a230=(a230+a030);
-  a080=cos(a080);
+  a080=NNOSC_M(cos)(a080);
   a030=(a052*a080);
   a030=(a080+a030);
   a057=(a077*a030);
@@ -10422,12 +10434,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a057=(a057+a054);
   a057=(-a057);
   if (res[0]!=0) res[0][29]=a057;
-  a057=sin(a102);
+  a057=NNOSC_M(sin)(a102);
   a054=(a092*a057);
   a157=(a006*a057);
   a095=(a085*a157);
   a054=(a054-a095);
-  a102=cos(a102);
+  a102=NNOSC_M(cos)(a102);
   a052=(a052*a102);
   a052=(a102+a052);
   a095=(a109*a052);
@@ -12707,7 +12719,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a004=-3.9999999999999994e+02;
   a005=casadi_sq(a001);
   a005=(a004*a005);
-  a005=exp(a005);
+  a005=NNOSC_M(exp)(a005);
   a006=-7.9999999999999989e+02;
   a007=(a006*a001);
   a005=(a005*a007);
@@ -12715,7 +12727,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a002=(a002*a003);
   a000=(a000+a002);
   a002=arg[0]? arg[0][1] : 0;
-  a003=sin(a002);
+  a003=NNOSC_M(sin)(a002);
   a005=5.3900000000000003e-01;
   a007=arg[1]? arg[1][1] : 0;
   a008=2.2204460492503131e-16;
@@ -12726,7 +12738,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a011=6.0000000000000001e-03;
   a012=(a011*a009);
   a013=2.2750000000000001e-01;
-  a002=cos(a002);
+  a002=NNOSC_M(cos)(a002);
   a014=(a002*a001);
   a015=(a013*a014);
   a012=(a012-a015);
@@ -12777,10 +12789,10 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a024=(a024+a016);
   a015=(a015-a024);
   a024=arg[0]? arg[0][2] : 0;
-  a016=cos(a024);
+  a016=NNOSC_M(cos)(a024);
   a020=-1.6320278461989800e-17;
   a011=(a016*a014);
-  a024=sin(a024);
+  a024=NNOSC_M(sin)(a024);
   a012=(a024*a001);
   a011=(a011-a012);
   a012=(a020*a011);
@@ -12866,13 +12878,13 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a050=(a050+a056);
   a037=(a037+a050);
   a050=arg[0]? arg[0][3] : 0;
-  a056=cos(a050);
+  a056=NNOSC_M(cos)(a050);
   a058=-1.1102230246251566e-19;
   a059=(a008*a056);
   a060=(a059*a011);
   a061=(a056*a028);
   a060=(a060-a061);
-  a050=sin(a050);
+  a050=NNOSC_M(sin)(a050);
   a061=4.9303806576313238e-32;
   a062=(a061*a050);
   a062=(a050+a062);
@@ -13004,13 +13016,13 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a082=(a082-a099);
   a079=(a079+a082);
   a082=arg[0]? arg[0][4] : 0;
-  a099=cos(a082);
+  a099=NNOSC_M(cos)(a082);
   a102=-2.2204460492503141e-20;
   a103=(a008*a099);
   a104=(a103*a060);
   a105=(a099*a066);
   a104=(a104+a105);
-  a082=sin(a082);
+  a082=NNOSC_M(sin)(a082);
   a105=(a061*a082);
   a105=(a082+a105);
   a106=(a105*a093);
@@ -13083,7 +13095,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a124=(a124-a130);
   a111=(a111+a124);
   a124=arg[0]? arg[0][5] : 0;
-  a130=cos(a124);
+  a130=NNOSC_M(cos)(a124);
   a132=4.0000000000000003e-05;
   a133=arg[1]? arg[1][5] : 0;
   a134=(a008*a109);
@@ -13094,7 +13106,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a137=(a136*a110);
   a138=(a130*a113);
   a137=(a137-a138);
-  a124=sin(a124);
+  a124=NNOSC_M(sin)(a124);
   a138=(a061*a124);
   a138=(a124+a138);
   a139=(a099*a086);
@@ -15703,7 +15715,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a044=5.3098887499999998e+00;
   a201=casadi_sq(a007);
   a201=(a004*a201);
-  a201=exp(a201);
+  a201=NNOSC_M(exp)(a201);
   a007=(a006*a007);
   a201=(a201*a007);
   a044=(a044*a201);
@@ -16465,7 +16477,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a272=3.1820982750000000e+00;
   a219=casadi_sq(a027);
   a219=(a004*a219);
-  a219=exp(a219);
+  a219=NNOSC_M(exp)(a219);
   a027=(a006*a027);
   a219=(a219*a027);
   a272=(a272*a219);
@@ -16956,7 +16968,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a242=5.3415570999999995e-01;
   a202=casadi_sq(a065);
   a202=(a004*a202);
-  a202=exp(a202);
+  a202=NNOSC_M(exp)(a202);
   a065=(a006*a065);
   a202=(a202*a065);
   a242=(a242*a202);
@@ -17323,7 +17335,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a200=4.2722262000000000e-01;
   a169=casadi_sq(a108);
   a169=(a004*a169);
-  a169=exp(a169);
+  a169=NNOSC_M(exp)(a169);
   a108=(a006*a108);
   a169=(a169*a108);
   a200=(a200*a169);
@@ -17717,7 +17729,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a102=2.7721989000000002e-01;
   a145=casadi_sq(a133);
   a004=(a004*a145);
-  a004=exp(a004);
+  a004=NNOSC_M(exp)(a004);
   a006=(a006*a133);
   a004=(a004*a006);
   a102=(a102*a004);
@@ -18109,23 +18121,23 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a84, a85, a86;
   a00=3.4999999999999998e-01;
   a01=arg[0]? arg[0][1] : 0;
-  a02=sin(a01);
+  a02=NNOSC_M(sin)(a01);
   a03=1.0311851500000000e+00;
   a04=arg[0]? arg[0][2] : 0;
-  a05=cos(a04);
+  a05=NNOSC_M(cos)(a04);
   a06=2.1885706799999999e-01;
   a07=arg[0]? arg[0][3] : 0;
-  a08=cos(a07);
+  a08=NNOSC_M(cos)(a07);
   a09=1.6844092479999992e-01;
   a10=arg[0]? arg[0][4] : 0;
-  a11=cos(a10);
+  a11=NNOSC_M(cos)(a10);
   a12=2.9999999999999997e-04;
   a13=2.4215999999999984e-04;
   a14=arg[0]? arg[0][5] : 0;
-  a15=cos(a14);
+  a15=NNOSC_M(cos)(a14);
   a16=(a13*a15);
   a17=(a16*a15);
-  a14=sin(a14);
+  a14=NNOSC_M(sin)(a14);
   a18=4.9303806576313238e-32;
   a19=(a18*a14);
   a19=(a14+a19);
@@ -18151,7 +18163,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a26=(a25*a21);
   a17=(a17-a26);
   a26=(a11*a17);
-  a10=sin(a10);
+  a10=NNOSC_M(sin)(a10);
   a27=(a18*a10);
   a27=(a10+a27);
   a28=5.3770321528645545e-20;
@@ -18417,7 +18429,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a32=(a76*a72);
   a35=(a35-a32);
   a32=(a08*a35);
-  a07=sin(a07);
+  a07=NNOSC_M(sin)(a07);
   a18=(a18*a07);
   a18=(a07+a18);
   a17=(a52*a17);
@@ -18765,7 +18777,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a21=(a62*a69);
   a06=(a06-a21);
   a21=(a05*a06);
-  a04=sin(a04);
+  a04=NNOSC_M(sin)(a04);
   a35=(a74*a35);
   a30=(a19*a30);
   a30=(a30+a42);
@@ -19048,7 +19060,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a31=(a09*a42);
   a03=(a03-a31);
   a03=(a02*a03);
-  a01=cos(a01);
+  a01=NNOSC_M(cos)(a01);
   a31=-7.0992000000000000e-03;
   a06=(a04*a06);
   a30=(a05*a30);
@@ -19203,7 +19215,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a00=(a00+a03);
   a03=7.8402996864200003e-01;
   a00=(a00+a03);
-  a03=(1./a00);
+  a03=(((casadi_real)1.)/a00);
   if (res[0]!=0) res[0][0]=a03;
   a03=(a02/a00);
   a31=(a09*a03);
@@ -19342,7 +19354,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a21=(a21/a00);
   a42=(-a21);
   if (res[0]!=0) res[0][6]=a42;
-  a42=(1./a38);
+  a42=(((casadi_real)1.)/a38);
   a54=(a02*a21);
   a35=(a09*a54);
   a53=(a01*a21);
@@ -19509,7 +19521,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a63=(a63/a38);
   a54=(a54-a63);
   if (res[0]!=0) res[0][13]=a54;
-  a63=(1./a84);
+  a63=(((casadi_real)1.)/a84);
   a54=(a54-a03);
   a03=(a29*a54);
   a12=(a04*a03);
@@ -19736,7 +19748,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a21=(a21+a35);
   a35=(-a21);
   if (res[0]!=0) res[0][20]=a35;
-  a35=(1./a75);
+  a35=(((casadi_real)1.)/a75);
   a54=(a17*a66);
   a42=(a42+a54);
   a54=(a08*a42);
@@ -20027,7 +20039,7 @@ static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a12=(a12+a66);
   a66=(-a12);
   if (res[0]!=0) res[0][27]=a66;
-  a66=(1./a24);
+  a66=(((casadi_real)1.)/a24);
   a39=(a29*a21);
   a42=(a42+a39);
   a39=(a11*a42);

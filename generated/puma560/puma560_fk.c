@@ -13,6 +13,18 @@
 #define casadi_real double
 #endif
 
+/* Math calls in the precision of casadi_real: NNOSC_M(sin) is sinf when
+ * casadi_real is float, sin when it is double. */
+#define NNOSC_CAT_(a, b) a##b
+#define NNOSC_CAT(a, b) NNOSC_CAT_(a, b)
+#define NNOSC_REAL_IS_double 0
+#define NNOSC_REAL_IS_float 1
+#if NNOSC_CAT(NNOSC_REAL_IS_, casadi_real)
+#define NNOSC_M(fn) fn##f
+#else
+#define NNOSC_M(fn) fn
+#endif
+
 #ifndef casadi_int
 #define casadi_int long long int
 #endif
@@ -62,20 +74,20 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a24, a25, a26;
   a00=4.3180000000000002e-01;
   a01=arg[0]? arg[0][0] : 0;
-  a02=cos(a01);
+  a02=NNOSC_M(cos)(a01);
   a03=arg[0]? arg[0][1] : 0;
-  a04=cos(a03);
+  a04=NNOSC_M(cos)(a03);
   a05=(a02*a04);
-  a01=sin(a01);
+  a01=NNOSC_M(sin)(a01);
   a06=2.2204460492503131e-16;
-  a03=sin(a03);
+  a03=NNOSC_M(sin)(a03);
   a07=(a06*a03);
   a08=(a01*a07);
   a05=(a05-a08);
   a08=(a00*a05);
   a09=2.0299999999999999e-02;
   a10=arg[0]? arg[0][2] : 0;
-  a11=cos(a10);
+  a11=NNOSC_M(cos)(a10);
   a12=(a05*a11);
   a13=4.9303806576313238e-32;
   a14=(a13*a03);
@@ -84,7 +96,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a16=(a06*a04);
   a17=(a01*a16);
   a15=(a15+a17);
-  a10=sin(a10);
+  a10=NNOSC_M(sin)(a10);
   a17=(a15*a10);
   a12=(a12-a17);
   a17=(a09*a12);
@@ -140,14 +152,14 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a07=(a07+a00);
   if (res[0]!=0) res[0][2]=a07;
   a07=arg[0]? arg[0][4] : 0;
-  a00=cos(a07);
+  a00=NNOSC_M(cos)(a07);
   a10=(a17*a00);
   a11=arg[0]? arg[0][3] : 0;
-  a09=sin(a11);
+  a09=NNOSC_M(sin)(a11);
   a18=(a13*a09);
   a18=(a09+a18);
   a19=(a12*a18);
-  a11=cos(a11);
+  a11=NNOSC_M(cos)(a11);
   a20=(a06*a11);
   a21=(a05*a20);
   a22=(a01*a11);
@@ -162,13 +174,13 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a01=(a01*a09);
   a05=(a05+a01);
   a12=(a12-a05);
-  a07=sin(a07);
+  a07=NNOSC_M(sin)(a07);
   a05=(a13*a07);
   a05=(a07+a05);
   a01=(a12*a05);
   a10=(a10-a01);
   a01=arg[0]? arg[0][5] : 0;
-  a23=cos(a01);
+  a23=NNOSC_M(cos)(a01);
   a24=(a06*a23);
   a24=(a10*a24);
   a25=(a06*a17);
@@ -181,14 +193,14 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a19=(a19*a26);
   a17=(a17-a19);
   a12=(a12+a17);
-  a01=sin(a01);
+  a01=NNOSC_M(sin)(a01);
   a13=(a13*a01);
   a13=(a01+a13);
   a13=(a12*a13);
   a24=(a24-a13);
   a13=(a06*a25);
   a13=(a10+a13);
-  a17=atan2(a24,a13);
+  a17=NNOSC_M(atan2)(a24,a13);
   if (res[0]!=0) res[0][3]=a17;
   a12=(a12*a23);
   a17=(a06*a01);
@@ -200,8 +212,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a24=casadi_sq(a24);
   a13=casadi_sq(a13);
   a24=(a24+a13);
-  a24=sqrt(a24);
-  a12=atan2(a12,a24);
+  a24=NNOSC_M(sqrt)(a24);
+  a12=NNOSC_M(atan2)(a12,a24);
   if (res[0]!=0) res[0][4]=a12;
   a12=(a15*a11);
   a24=(a16*a22);
@@ -258,7 +270,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a21=(a21-a06);
   a22=(a22+a21);
   a22=(-a22);
-  a24=atan2(a24,a22);
+  a24=NNOSC_M(atan2)(a24,a22);
   if (res[0]!=0) res[0][5]=a24;
   return 0;
 }
@@ -355,22 +367,22 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a72, a73, a74, a75, a76;
   a00=1.5004999999999999e-01;
   a01=arg[0]? arg[0][0] : 0;
-  a02=cos(a01);
+  a02=NNOSC_M(cos)(a01);
   a03=(a00*a02);
   a04=2.0299999999999999e-02;
   a05=arg[0]? arg[0][2] : 0;
-  a06=cos(a05);
+  a06=NNOSC_M(cos)(a05);
   a07=arg[0]? arg[0][1] : 0;
-  a08=cos(a07);
-  a09=sin(a01);
+  a08=NNOSC_M(cos)(a07);
+  a09=NNOSC_M(sin)(a01);
   a10=(a08*a09);
   a11=2.2204460492503131e-16;
-  a12=sin(a07);
+  a12=NNOSC_M(sin)(a07);
   a13=(a11*a12);
   a14=(a13*a02);
   a10=(a10+a14);
   a14=(a06*a10);
-  a15=sin(a05);
+  a15=NNOSC_M(sin)(a05);
   a16=(a11*a08);
   a17=(a16*a02);
   a18=4.9303806576313238e-32;
@@ -417,9 +429,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][1]=a10;
   a10=0.;
   if (res[0]!=0) res[0][2]=a10;
-  a03=sin(a01);
+  a03=NNOSC_M(sin)(a01);
   a00=(a11*a03);
-  a01=cos(a01);
+  a01=NNOSC_M(cos)(a01);
   a25=(a01*a08);
   a26=(a03*a13);
   a25=(a25-a26);
@@ -431,17 +443,17 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a26=(a26+a28);
   a00=(a00-a26);
   a28=arg[0]? arg[0][4] : 0;
-  a29=cos(a28);
+  a29=NNOSC_M(cos)(a28);
   a30=(a00*a29);
   a31=(a25*a06);
   a32=(a27*a15);
   a31=(a31-a32);
   a32=arg[0]? arg[0][3] : 0;
-  a33=sin(a32);
+  a33=NNOSC_M(sin)(a32);
   a34=(a18*a33);
   a34=(a33+a34);
   a35=(a31*a34);
-  a36=cos(a32);
+  a36=NNOSC_M(cos)(a32);
   a37=(a11*a36);
   a38=(a26*a37);
   a39=(a03*a36);
@@ -456,7 +468,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a42=(a03*a33);
   a41=(a41+a42);
   a39=(a39-a41);
-  a41=sin(a28);
+  a41=NNOSC_M(sin)(a28);
   a42=(a18*a41);
   a42=(a41+a42);
   a43=(a39*a42);
@@ -466,7 +478,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a44=(a11*a43);
   a44=(a30+a44);
   a45=arg[0]? arg[0][5] : 0;
-  a46=cos(a45);
+  a46=NNOSC_M(cos)(a45);
   a47=(a11*a46);
   a48=(a30*a47);
   a49=(a43*a46);
@@ -477,7 +489,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a52=(a35*a51);
   a50=(a50-a52);
   a49=(a49+a50);
-  a50=sin(a45);
+  a50=NNOSC_M(sin)(a45);
   a52=(a18*a50);
   a52=(a50+a52);
   a53=(a49*a52);
@@ -532,13 +544,13 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a59=(a59+a60);
   a58=(a58+a59);
   a14=(a14/a58);
-  a48=(2.*a48);
+  a48=(((casadi_real)2.)*a48);
   a17=(a48*a17);
-  a44=(2.*a44);
+  a44=(((casadi_real)2.)*a44);
   a56=(a44*a56);
   a17=(a17+a56);
-  a59=sqrt(a59);
-  a56=(2.*a59);
+  a59=NNOSC_M(sqrt)(a59);
+  a56=(((casadi_real)2.)*a59);
   a17=(a17/a56);
   a17=(a14*a17);
   a59=(a59/a58);
@@ -659,9 +671,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a74=(a60*a74);
   a74=(-a74);
   if (res[0]!=0) res[0][5]=a74;
-  a74=sin(a07);
+  a74=NNOSC_M(sin)(a07);
   a33=(a01*a74);
-  a07=cos(a07);
+  a07=NNOSC_M(cos)(a07);
   a24=(a11*a07);
   a23=(a03*a24);
   a33=(a33+a23);
@@ -807,9 +819,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a15=(a60*a15);
   a07=(a07-a15);
   if (res[0]!=0) res[0][11]=a07;
-  a07=sin(a05);
+  a07=NNOSC_M(sin)(a05);
   a15=(a25*a07);
-  a05=cos(a05);
+  a05=NNOSC_M(cos)(a05);
   a33=(a27*a05);
   a15=(a15+a33);
   a33=(a04*a15);
@@ -935,9 +947,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][18]=a10;
   if (res[0]!=0) res[0][19]=a10;
   if (res[0]!=0) res[0][20]=a10;
-  a20=sin(a32);
+  a20=NNOSC_M(sin)(a32);
   a40=(a31*a20);
-  a32=cos(a32);
+  a32=NNOSC_M(cos)(a32);
   a34=(a11*a32);
   a37=(a26*a34);
   a16=(a03*a32);
@@ -1030,12 +1042,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][24]=a10;
   if (res[0]!=0) res[0][25]=a10;
   if (res[0]!=0) res[0][26]=a10;
-  a37=sin(a28);
+  a37=NNOSC_M(sin)(a28);
   a29=(a11*a37);
   a38=(a35*a29);
   a50=(a00*a37);
   a38=(a38-a50);
-  a28=cos(a28);
+  a28=NNOSC_M(cos)(a28);
   a50=(a18*a28);
   a50=(a28+a50);
   a65=(a39*a50);
@@ -1097,12 +1109,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][30]=a10;
   if (res[0]!=0) res[0][31]=a10;
   if (res[0]!=0) res[0][32]=a10;
-  a10=sin(a45);
+  a10=NNOSC_M(sin)(a45);
   a47=(a43*a10);
   a46=(a11*a10);
   a46=(a30*a46);
   a47=(a47-a46);
-  a45=cos(a45);
+  a45=NNOSC_M(cos)(a45);
   a18=(a18*a45);
   a18=(a45+a18);
   a18=(a49*a18);

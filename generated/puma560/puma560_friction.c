@@ -13,6 +13,18 @@
 #define casadi_real double
 #endif
 
+/* Math calls in the precision of casadi_real: NNOSC_M(sin) is sinf when
+ * casadi_real is float, sin when it is double. */
+#define NNOSC_CAT_(a, b) a##b
+#define NNOSC_CAT(a, b) NNOSC_CAT_(a, b)
+#define NNOSC_REAL_IS_double 0
+#define NNOSC_REAL_IS_float 1
+#if NNOSC_CAT(NNOSC_REAL_IS_, casadi_real)
+#define NNOSC_M(fn) fn##f
+#else
+#define NNOSC_M(fn) fn
+#endif
+
 #ifndef casadi_int
 #define casadi_int long long int
 #endif
@@ -69,7 +81,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a4=-3.9999999999999994e+02;
   a5=casadi_sq(a1);
   a5=(a4*a5);
-  a5=exp(a5);
+  a5=NNOSC_M(exp)(a5);
   a3=(a3*a5);
   a2=(a2+a3);
   a1=casadi_sign(a1);
@@ -83,7 +95,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a3=5.3098887499999998e+00;
   a5=casadi_sq(a2);
   a5=(a4*a5);
-  a5=exp(a5);
+  a5=NNOSC_M(exp)(a5);
   a3=(a3*a5);
   a1=(a1+a3);
   a2=casadi_sign(a2);
@@ -97,7 +109,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a3=3.1820982750000000e+00;
   a5=casadi_sq(a1);
   a5=(a4*a5);
-  a5=exp(a5);
+  a5=NNOSC_M(exp)(a5);
   a3=(a3*a5);
   a2=(a2+a3);
   a1=casadi_sign(a1);
@@ -111,7 +123,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a3=5.3415570999999995e-01;
   a5=casadi_sq(a2);
   a5=(a4*a5);
-  a5=exp(a5);
+  a5=NNOSC_M(exp)(a5);
   a3=(a3*a5);
   a1=(a1+a3);
   a2=casadi_sign(a2);
@@ -125,7 +137,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a3=4.2722262000000000e-01;
   a5=casadi_sq(a1);
   a5=(a4*a5);
-  a5=exp(a5);
+  a5=NNOSC_M(exp)(a5);
   a3=(a3*a5);
   a2=(a2+a3);
   a1=casadi_sign(a1);
@@ -139,7 +151,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a3=2.7721989000000002e-01;
   a5=casadi_sq(a2);
   a4=(a4*a5);
-  a4=exp(a4);
+  a4=NNOSC_M(exp)(a4);
   a3=(a3*a4);
   a1=(a1+a3);
   a2=casadi_sign(a2);
@@ -240,7 +252,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a4=-3.9999999999999994e+02;
   a5=casadi_sq(a1);
   a5=(a4*a5);
-  a5=exp(a5);
+  a5=NNOSC_M(exp)(a5);
   a6=-7.9999999999999989e+02;
   a1=(a6*a1);
   a5=(a5*a1);
@@ -261,7 +273,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a1=5.3098887499999998e+00;
   a7=casadi_sq(a3);
   a7=(a4*a7);
-  a7=exp(a7);
+  a7=NNOSC_M(exp)(a7);
   a3=(a6*a3);
   a7=(a7*a3);
   a1=(a1*a7);
@@ -280,7 +292,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a7=3.1820982750000000e+00;
   a3=casadi_sq(a5);
   a3=(a4*a3);
-  a3=exp(a3);
+  a3=NNOSC_M(exp)(a3);
   a5=(a6*a5);
   a3=(a3*a5);
   a7=(a7*a3);
@@ -299,7 +311,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a3=5.3415570999999995e-01;
   a5=casadi_sq(a1);
   a5=(a4*a5);
-  a5=exp(a5);
+  a5=NNOSC_M(exp)(a5);
   a1=(a6*a1);
   a5=(a5*a1);
   a3=(a3*a5);
@@ -318,7 +330,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a5=4.2722262000000000e-01;
   a1=casadi_sq(a7);
   a1=(a4*a1);
-  a1=exp(a1);
+  a1=NNOSC_M(exp)(a1);
   a7=(a6*a7);
   a1=(a1*a7);
   a5=(a5*a1);
@@ -337,7 +349,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a5=2.7721989000000002e-01;
   a1=casadi_sq(a2);
   a4=(a4*a1);
-  a4=exp(a4);
+  a4=NNOSC_M(exp)(a4);
   a6=(a6*a2);
   a4=(a4*a6);
   a5=(a5*a4);

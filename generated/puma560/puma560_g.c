@@ -13,6 +13,18 @@
 #define casadi_real double
 #endif
 
+/* Math calls in the precision of casadi_real: NNOSC_M(sin) is sinf when
+ * casadi_real is float, sin when it is double. */
+#define NNOSC_CAT_(a, b) a##b
+#define NNOSC_CAT(a, b) NNOSC_CAT_(a, b)
+#define NNOSC_REAL_IS_double 0
+#define NNOSC_REAL_IS_float 1
+#if NNOSC_CAT(NNOSC_REAL_IS_, casadi_real)
+#define NNOSC_M(fn) fn##f
+#else
+#define NNOSC_M(fn) fn
+#endif
+
 #ifndef casadi_int
 #define casadi_int long long int
 #endif
@@ -59,27 +71,27 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a24, a25, a26, a27, a28, a29, a30, a31, a32, a33, a34, a35;
   casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44, a45, a46;
   a00=arg[0]? arg[0][1] : 0;
-  a01=sin(a00);
+  a01=NNOSC_M(sin)(a00);
   a02=2.2741009075843973e-16;
   a03=3.8832884999999997e+01;
-  a00=cos(a00);
+  a00=NNOSC_M(cos)(a00);
   a04=(a03*a00);
   a02=(a02-a04);
   a04=arg[0]? arg[0][2] : 0;
-  a05=cos(a04);
+  a05=NNOSC_M(cos)(a04);
   a06=7.3189454496969129e-16;
   a07=7.8791999999999995e-01;
   a08=9.8100000000000005e+00;
   a09=(a08*a00);
   a10=(a05*a09);
-  a04=sin(a04);
+  a04=NNOSC_M(sin)(a04);
   a08=(a08*a01);
   a11=(a04*a08);
   a10=(a10-a11);
   a11=(a07*a10);
   a06=(a06-a11);
   a11=arg[0]? arg[0][3] : 0;
-  a12=cos(a11);
+  a12=NNOSC_M(cos)(a11);
   a13=9.5399985653578775e-19;
   a14=4.8367034251363289e-31;
   a14=(a10+a14);
@@ -91,7 +103,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a20=2.1782575743145572e-15;
   a21=(a20*a12);
   a19=(a19-a21);
-  a11=sin(a11);
+  a11=NNOSC_M(sin)(a11);
   a21=4.9303806576313238e-32;
   a22=(a21*a11);
   a22=(a11+a22);
@@ -103,16 +115,16 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a09=(a16*a19);
   a15=(a15-a09);
   a09=arg[0]? arg[0][4] : 0;
-  a23=cos(a09);
+  a23=NNOSC_M(cos)(a09);
   a24=arg[0]? arg[0][5] : 0;
-  a25=cos(a24);
+  a25=NNOSC_M(cos)(a24);
   a26=2.8799999999999976e-03;
   a27=(a17*a25);
   a28=(a17*a23);
   a29=(a28*a19);
   a30=(a23*a14);
   a29=(a29+a30);
-  a09=sin(a09);
+  a09=NNOSC_M(sin)(a09);
   a30=(a21*a09);
   a30=(a09+a30);
   a31=(a12*a08);
@@ -128,7 +140,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a20=(a20-a19);
   a34=(a25*a20);
   a33=(a33-a34);
-  a24=sin(a24);
+  a24=NNOSC_M(sin)(a24);
   a21=(a21*a24);
   a21=(a24+a21);
   a34=(a23*a31);
@@ -410,25 +422,25 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a01=2.2741009075843973e-16;
   a02=3.8832884999999997e+01;
   a03=arg[0]? arg[0][1] : 0;
-  a04=cos(a03);
+  a04=NNOSC_M(cos)(a03);
   a05=(a02*a04);
   a01=(a01-a05);
   a05=arg[0]? arg[0][2] : 0;
-  a06=cos(a05);
+  a06=NNOSC_M(cos)(a05);
   a07=7.3189454496969129e-16;
   a08=7.8791999999999995e-01;
   a09=9.8100000000000005e+00;
   a10=(a09*a04);
   a11=(a06*a10);
-  a12=sin(a05);
-  a13=sin(a03);
+  a12=NNOSC_M(sin)(a05);
+  a13=NNOSC_M(sin)(a03);
   a14=(a09*a13);
   a15=(a12*a14);
   a11=(a11-a15);
   a15=(a08*a11);
   a07=(a07-a15);
   a15=arg[0]? arg[0][3] : 0;
-  a16=cos(a15);
+  a16=NNOSC_M(cos)(a15);
   a17=9.5399985653578775e-19;
   a18=4.8367034251363289e-31;
   a18=(a11+a18);
@@ -440,7 +452,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a24=2.1782575743145572e-15;
   a25=(a24*a16);
   a23=(a23-a25);
-  a25=sin(a15);
+  a25=NNOSC_M(sin)(a15);
   a26=4.9303806576313238e-32;
   a27=(a26*a25);
   a27=(a25+a27);
@@ -452,16 +464,16 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a29=(a20*a23);
   a19=(a19-a29);
   a29=arg[0]? arg[0][4] : 0;
-  a30=cos(a29);
+  a30=NNOSC_M(cos)(a29);
   a31=arg[0]? arg[0][5] : 0;
-  a32=cos(a31);
+  a32=NNOSC_M(cos)(a31);
   a33=2.8799999999999976e-03;
   a34=(a21*a32);
   a35=(a21*a30);
   a36=(a35*a23);
   a37=(a30*a18);
   a36=(a36+a37);
-  a37=sin(a29);
+  a37=NNOSC_M(sin)(a29);
   a38=(a26*a37);
   a38=(a37+a38);
   a39=(a16*a28);
@@ -477,7 +489,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a42=(a42-a23);
   a43=(a32*a42);
   a41=(a41-a43);
-  a43=sin(a31);
+  a43=NNOSC_M(sin)(a31);
   a44=(a26*a43);
   a44=(a43+a44);
   a45=(a30*a39);
@@ -606,9 +618,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a70=(a12*a58);
   a52=(a52-a70);
   a01=(a01+a52);
-  a52=cos(a03);
+  a52=NNOSC_M(cos)(a03);
   a01=(a01*a52);
-  a03=sin(a03);
+  a03=NNOSC_M(sin)(a03);
   a70=(a02*a03);
   a61=(a09*a03);
   a72=(a06*a61);
@@ -814,9 +826,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a83=(-a83);
   if (res[0]!=0) res[0][10]=a83;
   if (res[0]!=0) res[0][11]=a00;
-  a83=sin(a05);
+  a83=NNOSC_M(sin)(a05);
   a85=(a10*a83);
-  a05=cos(a05);
+  a05=NNOSC_M(cos)(a05);
   a02=(a14*a05);
   a85=(a85+a02);
   a02=(a08*a85);
@@ -1009,10 +1021,10 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a76=(-a76);
   if (res[0]!=0) res[0][16]=a76;
   if (res[0]!=0) res[0][17]=a00;
-  a76=cos(a15);
+  a76=NNOSC_M(cos)(a15);
   a74=(a21*a76);
   a70=(a19*a74);
-  a15=sin(a15);
+  a15=NNOSC_M(sin)(a15);
   a61=(a24*a15);
   a69=(a21*a15);
   a07=(a11*a69);
@@ -1193,12 +1205,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][21]=a05;
   if (res[0]!=0) res[0][22]=a83;
   if (res[0]!=0) res[0][23]=a00;
-  a83=cos(a29);
+  a83=NNOSC_M(cos)(a29);
   a05=(a21*a83);
   a14=(a23*a05);
   a10=(a18*a83);
   a14=(a14+a10);
-  a29=sin(a29);
+  a29=NNOSC_M(sin)(a29);
   a10=(a39*a29);
   a14=(a14-a10);
   a10=(a32*a14);
@@ -1354,12 +1366,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a52=(-a52);
   if (res[0]!=0) res[0][28]=a52;
   if (res[0]!=0) res[0][29]=a00;
-  a52=cos(a31);
+  a52=NNOSC_M(cos)(a31);
   a55=(a21*a52);
   a20=(a36*a55);
   a53=(a42*a52);
   a20=(a20-a53);
-  a31=sin(a31);
+  a31=NNOSC_M(sin)(a31);
   a53=(a45*a31);
   a20=(a20-a53);
   a53=(a33*a20);

@@ -13,6 +13,18 @@
 #define casadi_real double
 #endif
 
+/* Math calls in the precision of casadi_real: NNOSC_M(sin) is sinf when
+ * casadi_real is float, sin when it is double. */
+#define NNOSC_CAT_(a, b) a##b
+#define NNOSC_CAT(a, b) NNOSC_CAT_(a, b)
+#define NNOSC_REAL_IS_double 0
+#define NNOSC_REAL_IS_float 1
+#if NNOSC_CAT(NNOSC_REAL_IS_, casadi_real)
+#define NNOSC_M(fn) fn##f
+#else
+#define NNOSC_M(fn) fn
+#endif
+
 #ifndef casadi_int
 #define casadi_int long long int
 #endif
@@ -72,20 +84,20 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a03=(a01+a02);
   a04=4.3180000000000002e-01;
   a05=arg[0]? arg[0][0] : 0;
-  a06=cos(a05);
+  a06=NNOSC_M(cos)(a05);
   a07=arg[0]? arg[0][1] : 0;
-  a08=cos(a07);
+  a08=NNOSC_M(cos)(a07);
   a09=(a06*a08);
-  a05=sin(a05);
+  a05=NNOSC_M(sin)(a05);
   a10=2.2204460492503131e-16;
-  a07=sin(a07);
+  a07=NNOSC_M(sin)(a07);
   a11=(a10*a07);
   a12=(a05*a11);
   a09=(a09-a12);
   a12=(a04*a09);
   a13=2.0299999999999999e-02;
   a14=arg[0]? arg[0][2] : 0;
-  a15=cos(a14);
+  a15=NNOSC_M(cos)(a14);
   a16=(a09*a15);
   a17=4.9303806576313238e-32;
   a18=(a17*a07);
@@ -94,7 +106,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a20=(a10*a08);
   a21=(a05*a20);
   a19=(a19+a21);
-  a14=sin(a14);
+  a14=NNOSC_M(sin)(a14);
   a21=(a19*a14);
   a16=(a16-a21);
   a21=(a13*a16);
@@ -174,14 +186,14 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a15=arg[3]? arg[3][15] : 0;
   a13=(a14+a15);
   a32=arg[0]? arg[0][4] : 0;
-  a33=cos(a32);
+  a33=NNOSC_M(cos)(a32);
   a34=(a21*a33);
   a35=arg[0]? arg[0][3] : 0;
-  a36=sin(a35);
+  a36=NNOSC_M(sin)(a35);
   a37=(a17*a36);
   a37=(a36+a37);
   a38=(a16*a37);
-  a35=cos(a35);
+  a35=NNOSC_M(cos)(a35);
   a39=(a10*a35);
   a40=(a09*a39);
   a41=(a05*a35);
@@ -196,13 +208,13 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a05=(a05*a36);
   a09=(a09+a05);
   a16=(a16-a09);
-  a32=sin(a32);
+  a32=NNOSC_M(sin)(a32);
   a09=(a17*a32);
   a09=(a32+a09);
   a05=(a16*a09);
   a34=(a34-a05);
   a05=arg[0]? arg[0][5] : 0;
-  a42=cos(a05);
+  a42=NNOSC_M(cos)(a05);
   a43=(a10*a42);
   a43=(a34*a43);
   a44=(a10*a21);
@@ -215,14 +227,14 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a38=(a38*a45);
   a21=(a21-a38);
   a16=(a16+a21);
-  a05=sin(a05);
+  a05=NNOSC_M(sin)(a05);
   a17=(a17*a05);
   a17=(a05+a17);
   a17=(a16*a17);
   a43=(a43-a17);
   a17=(a10*a44);
   a17=(a34+a17);
-  a21=atan2(a43,a17);
+  a21=NNOSC_M(atan2)(a43,a17);
   a38=arg[1]? arg[1][3] : 0;
   a38=(a21-a38);
   a13=(a13*a38);
@@ -242,8 +254,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a43=casadi_sq(a43);
   a17=casadi_sq(a17);
   a43=(a43+a17);
-  a43=sqrt(a43);
-  a16=atan2(a16,a43);
+  a43=NNOSC_M(sqrt)(a43);
+  a16=NNOSC_M(atan2)(a16,a43);
   a43=arg[1]? arg[1][4] : 0;
   a43=(a16-a43);
   a48=(a48*a43);
@@ -308,7 +320,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a40=(a40-a10);
   a41=(a41+a40);
   a41=(-a41);
-  a51=atan2(a51,a41);
+  a51=NNOSC_M(atan2)(a51,a41);
   a41=arg[1]? arg[1][5] : 0;
   a41=(a51-a41);
   a44=(a44*a41);

@@ -13,6 +13,18 @@
 #define casadi_real double
 #endif
 
+/* Math calls in the precision of casadi_real: NNOSC_M(sin) is sinf when
+ * casadi_real is float, sin when it is double. */
+#define NNOSC_CAT_(a, b) a##b
+#define NNOSC_CAT(a, b) NNOSC_CAT_(a, b)
+#define NNOSC_REAL_IS_double 0
+#define NNOSC_REAL_IS_float 1
+#if NNOSC_CAT(NNOSC_REAL_IS_, casadi_real)
+#define NNOSC_M(fn) fn##f
+#else
+#define NNOSC_M(fn) fn
+#endif
+
 #ifndef casadi_int
 #define casadi_int long long int
 #endif
@@ -65,20 +77,20 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a24, a25, a26, a27;
   a00=4.3180000000000002e-01;
   a01=arg[0]? arg[0][0] : 0;
-  a02=cos(a01);
+  a02=NNOSC_M(cos)(a01);
   a03=arg[0]? arg[0][1] : 0;
-  a04=cos(a03);
+  a04=NNOSC_M(cos)(a03);
   a05=(a02*a04);
-  a01=sin(a01);
+  a01=NNOSC_M(sin)(a01);
   a06=2.2204460492503131e-16;
-  a03=sin(a03);
+  a03=NNOSC_M(sin)(a03);
   a07=(a06*a03);
   a08=(a01*a07);
   a05=(a05-a08);
   a08=(a00*a05);
   a09=2.0299999999999999e-02;
   a10=arg[0]? arg[0][2] : 0;
-  a11=cos(a10);
+  a11=NNOSC_M(cos)(a10);
   a12=(a05*a11);
   a13=4.9303806576313238e-32;
   a14=(a13*a03);
@@ -87,7 +99,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a16=(a06*a04);
   a17=(a01*a16);
   a15=(a15+a17);
-  a10=sin(a10);
+  a10=NNOSC_M(sin)(a10);
   a17=(a15*a10);
   a12=(a12-a17);
   a17=(a09*a12);
@@ -143,18 +155,18 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a07=(a07+a00);
   if (res[0]!=0) res[0][2]=a07;
   a07=arg[0]? arg[0][3] : 0;
-  a00=cos(a07);
+  a00=NNOSC_M(cos)(a07);
   a10=(a12*a00);
-  a07=sin(a07);
+  a07=NNOSC_M(sin)(a07);
   a11=(a06*a07);
   a09=(a05*a11);
   a18=(a01*a07);
   a09=(a09+a18);
   a10=(a10-a09);
   a09=arg[0]? arg[0][4] : 0;
-  a18=cos(a09);
+  a18=NNOSC_M(cos)(a09);
   a19=(a10*a18);
-  a09=sin(a09);
+  a09=NNOSC_M(sin)(a09);
   a20=(a17*a09);
   a21=(a13*a07);
   a21=(a07+a21);
@@ -169,7 +181,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a20=(a20-a01);
   a19=(a19+a20);
   a20=arg[0]? arg[0][5] : 0;
-  a01=cos(a20);
+  a01=NNOSC_M(cos)(a20);
   a23=(a19*a01);
   a24=(a17*a18);
   a25=(a06*a18);
@@ -179,7 +191,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a26=(a09+a26);
   a10=(a10*a26);
   a24=(a24-a10);
-  a20=sin(a20);
+  a20=NNOSC_M(sin)(a20);
   a10=(a06*a20);
   a27=(a24*a10);
   a17=(a06*a17);
@@ -368,22 +380,22 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a36, a37, a38, a39, a40, a41, a42, a43, a44;
   a00=1.5004999999999999e-01;
   a01=arg[0]? arg[0][0] : 0;
-  a02=cos(a01);
+  a02=NNOSC_M(cos)(a01);
   a03=(a00*a02);
   a04=2.0299999999999999e-02;
   a05=arg[0]? arg[0][2] : 0;
-  a06=cos(a05);
+  a06=NNOSC_M(cos)(a05);
   a07=arg[0]? arg[0][1] : 0;
-  a08=cos(a07);
-  a09=sin(a01);
+  a08=NNOSC_M(cos)(a07);
+  a09=NNOSC_M(sin)(a01);
   a10=(a08*a09);
   a11=2.2204460492503131e-16;
-  a12=sin(a07);
+  a12=NNOSC_M(sin)(a07);
   a13=(a11*a12);
   a14=(a13*a02);
   a10=(a10+a14);
   a14=(a06*a10);
-  a15=sin(a05);
+  a15=NNOSC_M(sin)(a05);
   a16=(a11*a08);
   a17=(a16*a02);
   a18=4.9303806576313238e-32;
@@ -430,11 +442,11 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][1]=a20;
   a20=0.;
   if (res[0]!=0) res[0][2]=a20;
-  a09=cos(a01);
-  a10=sin(a07);
+  a09=NNOSC_M(cos)(a01);
+  a10=NNOSC_M(sin)(a07);
   a03=(a09*a10);
-  a17=sin(a01);
-  a00=cos(a07);
+  a17=NNOSC_M(sin)(a01);
+  a00=NNOSC_M(cos)(a07);
   a02=(a11*a00);
   a21=(a17*a02);
   a03=(a03+a21);
@@ -490,12 +502,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a21=(a09*a08);
   a10=(a17*a13);
   a21=(a21-a10);
-  a10=sin(a05);
+  a10=NNOSC_M(sin)(a05);
   a00=(a21*a10);
   a25=(a09*a19);
   a02=(a17*a16);
   a25=(a25+a02);
-  a02=cos(a05);
+  a02=NNOSC_M(cos)(a05);
   a24=(a25*a02);
   a00=(a00+a24);
   a00=(a04*a00);
@@ -542,13 +554,13 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[0]!=0) res[0][16]=a20;
   if (res[0]!=0) res[0][17]=a20;
   a04=arg[0]? arg[0][5] : 0;
-  a14=cos(a04);
+  a14=NNOSC_M(cos)(a04);
   a10=arg[0]? arg[0][4] : 0;
-  a02=sin(a10);
-  a24=cos(a01);
+  a02=NNOSC_M(sin)(a10);
+  a24=NNOSC_M(cos)(a01);
   a03=(a11*a24);
   a22=(a16*a24);
-  a01=sin(a01);
+  a01=NNOSC_M(sin)(a01);
   a26=(a19*a01);
   a22=(a22-a26);
   a26=(a06*a22);
@@ -561,12 +573,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a28=(a02*a03);
   a29=(a11*a02);
   a30=arg[0]? arg[0][3] : 0;
-  a31=cos(a30);
+  a31=NNOSC_M(cos)(a30);
   a32=(a11*a31);
   a33=(a32*a26);
   a34=(a31*a24);
   a33=(a33+a34);
-  a34=sin(a30);
+  a34=NNOSC_M(sin)(a30);
   a35=(a18*a34);
   a35=(a34+a35);
   a27=(a06*a27);
@@ -576,7 +588,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a33=(a33-a22);
   a22=(a29*a33);
   a28=(a28-a22);
-  a22=cos(a10);
+  a22=NNOSC_M(cos)(a10);
   a27=(a31*a27);
   a36=(a11*a34);
   a26=(a36*a26);
@@ -586,7 +598,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a26=(a22*a27);
   a28=(a28-a26);
   a26=(a14*a28);
-  a37=sin(a04);
+  a37=NNOSC_M(sin)(a04);
   a38=(a11*a37);
   a39=(a22*a03);
   a40=(a11*a22);
@@ -669,9 +681,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a13=(a13+a24);
   if (res[1]!=0) res[1][7]=a13;
   if (res[1]!=0) res[1][8]=a20;
-  a13=sin(a07);
+  a13=NNOSC_M(sin)(a07);
   a24=(a09*a13);
-  a07=cos(a07);
+  a07=NNOSC_M(cos)(a07);
   a39=(a11*a07);
   a33=(a17*a39);
   a24=(a24+a33);
@@ -806,9 +818,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a28=(a11*a28);
   a28=(a28-a43);
   if (res[1]!=0) res[1][17]=a28;
-  a28=sin(a05);
+  a28=NNOSC_M(sin)(a05);
   a43=(a21*a28);
-  a05=cos(a05);
+  a05=NNOSC_M(cos)(a05);
   a26=(a25*a05);
   a43=(a43+a26);
   a26=(a31*a43);
@@ -930,12 +942,12 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a03=(a21*a06);
   a19=(a25*a15);
   a03=(a03-a19);
-  a19=sin(a30);
+  a19=NNOSC_M(sin)(a30);
   a39=(a03*a19);
   a21=(a21*a15);
   a25=(a25*a06);
   a21=(a21+a25);
-  a30=cos(a30);
+  a30=NNOSC_M(cos)(a30);
   a25=(a11*a30);
   a01=(a21*a25);
   a24=(a17*a30);
@@ -1047,7 +1059,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[1]!=0) res[1][35]=a33;
   a33=(a11*a17);
   a33=(a33-a21);
-  a19=cos(a10);
+  a19=NNOSC_M(cos)(a10);
   a26=(a33*a19);
   a28=(a03*a35);
   a01=(a21*a32);
@@ -1062,7 +1074,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a17=(a17*a34);
   a21=(a21+a17);
   a03=(a03-a21);
-  a10=sin(a10);
+  a10=NNOSC_M(sin)(a10);
   a21=(a03*a10);
   a26=(a26-a21);
   a21=(a14*a26);
@@ -1152,7 +1164,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a17=(a17-a09);
   a09=(a03*a41);
   a17=(a17-a09);
-  a09=cos(a04);
+  a09=NNOSC_M(cos)(a04);
   a43=(a11*a09);
   a27=(a17*a43);
   a16=(a11*a33);
@@ -1164,7 +1176,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a28=(a28*a29);
   a33=(a33-a28);
   a03=(a03+a33);
-  a04=sin(a04);
+  a04=NNOSC_M(sin)(a04);
   a33=(a03*a04);
   a27=(a27-a33);
   if (res[1]!=0) res[1][45]=a27;

@@ -4,117 +4,82 @@
 #include <math.h>
 #include <string.h>
 
-#define N NNOSC_N
+#include NNOSC_CTRL_HEADER
 
-/* Scratch for one call of a generated function. */
+#define CAT_(a, b) a##b
+#define CAT(a, b) CAT_(a, b)
+#define R(name) CAT(NNOSC_ROBOT, name)    /* R(_fd): <robot>_fd */
+#define RU(name) CAT(NNOSC_ROBOT_UP, name) /* RU(_NQ): <ROBOT>_NQ */
+
+#define N RU(_NQ)
+#define NREF RU(_NREF)
+#define NW RU(_NN_NW)
+
+/* The weight blocks' element counts, in storage order (for the log's norms). */
+static const long w_block[8] = {
+  RU(_NN_OFF_V_M) - RU(_NN_OFF_W_M), RU(_NN_OFF_W_B) - RU(_NN_OFF_V_M),
+  RU(_NN_OFF_V_B) - RU(_NN_OFF_W_B), RU(_NN_OFF_W_G) - RU(_NN_OFF_V_B),
+  RU(_NN_OFF_V_G) - RU(_NN_OFF_W_G), RU(_NN_OFF_W_F) - RU(_NN_OFF_V_G),
+  RU(_NN_OFF_V_F) - RU(_NN_OFF_W_F), NW - RU(_NN_OFF_V_F)};
+
+#define FD_W (RU(_FD_SZ_W) > RU(_FK_SZ_W) ? RU(_FD_SZ_W) : RU(_FK_SZ_W))
+
 typedef struct {
-  const double **arg;
-  double **res;
-  long long *iw;
-  double *w;
-} scratch;
+  int controller, n_sub, log_every, ctrl_status;
+  double h, dt, t;
+  long long step;
+  double q[N], qd[N];
+  const double *enc_res, *tau_max;
+  union {
+    R(_nn_ctx) nn;
+    R(_id_ctx) id;
+    R(_pd_ctx) pd;
+  } c;
+  /* plant work */
+  const double *arg[RU(_FD_SZ_ARG) + RU(_FK_SZ_ARG)];
+  double *res[RU(_FD_SZ_RES) + RU(_FK_SZ_RES)];
+  long long iw[RU(_FD_SZ_IW) + RU(_FK_SZ_IW) + 1];
+  double w[FD_W + 1];
+} sim_t;
 
-static int call(const nnosc_fn *fn, scratch *s) {
-  return fn->f(s->arg, s->res, s->iw, s->w, 0);
-}
+long long nnosc_sim_size(void) { return (long long)sizeof(sim_t); }
 
-static long long max4(long long a, long long b, long long c, long long d) {
-  long long m = a > b ? a : b;
-  m = m > c ? m : c;
-  return m > d ? m : d;
-}
-
-static const nnosc_fn *fns(const nnosc_robot *r, int i) {
-  const nnosc_fn *all[8];
-  all[0] = &r->fd; all[1] = &r->fk; all[2] = &r->nn_observer; all[3] = &r->nn_observer_jac;
-  all[4] = &r->nn_control; all[5] = &r->nn_tuning; all[6] = &r->id_control; all[7] = &r->pd_control;
-  return all[i];
-}
-
-/* Largest sizes over all functions: arg/res slots, iw, w. */
-static void sizes(const nnosc_robot *r, long long *arg, long long *res, long long *iw, long long *w) {
-  int i;
-  *arg = *res = *iw = *w = 0;
-  for (i = 0; i < 8; ++i) {
-    const nnosc_fn *f = fns(r, i);
-    *arg = max4(*arg, f->sz_arg, 0, 0);
-    *res = max4(*res, f->sz_res, 0, 0);
-    *iw = max4(*iw, f->sz_iw, 0, 0);
-    *w = max4(*w, f->sz_w, 0, 0);
-  }
-}
-
-/* Doubles: function work + RK4 stages + observer solve + w_dot. Pointer
- * slots are carved from the double array too (a double holds a pointer on
- * every supported platform: checked at run time). */
-long long nnosc_work_doubles(const nnosc_robot *robot) {
-  long long arg, res, iw, w;
-  sizes(robot, &arg, &res, &iw, &w);
-  return w + 2 * (arg + res) + 8 * N + NNOSC_NOBS * (NNOSC_NOBS + 3) + robot->nw + 64;
-}
-
-long long nnosc_work_ints(const nnosc_robot *robot) {
-  long long arg, res, iw, w;
-  sizes(robot, &arg, &res, &iw, &w);
-  return iw + NNOSC_NOBS + 1;
-}
-
-static int finite_all(const double *v, long long n) {
-  long long i;
+static int finite_all(const double *v, long n) {
+  long i;
   for (i = 0; i < n; ++i)
     if (!isfinite(v[i])) return 0;
   return 1;
 }
 
-/* Solve A x = b in place (n x n, column-major), partial pivoting. */
-static int solve(double *A, double *b, int n) {
-  int i, j, k;
-  for (k = 0; k < n; ++k) {
-    int p = k;
-    double best = fabs(A[k + n * k]);
-    for (i = k + 1; i < n; ++i)
-      if (fabs(A[i + n * k]) > best) { best = fabs(A[i + n * k]); p = i; }
-    if (best == 0.0) return 1;
-    if (p != k) {
-      for (j = 0; j < n; ++j) { double t = A[k + n * j]; A[k + n * j] = A[p + n * j]; A[p + n * j] = t; }
-      { double t = b[k]; b[k] = b[p]; b[p] = t; }
-    }
-    for (i = k + 1; i < n; ++i) {
-      double m = A[i + n * k] / A[k + n * k];
-      if (m == 0.0) continue;
-      for (j = k; j < n; ++j) A[i + n * j] -= m * A[k + n * j];
-      b[i] -= m * b[k];
-    }
-  }
-  for (k = n - 1; k >= 0; --k) {
-    double acc = b[k];
-    for (j = k + 1; j < n; ++j) acc -= A[k + n * j] * b[j];
-    b[k] = acc / A[k + n * k];
-  }
-  return 0;
+static double quantize(double v, double res) {
+  return res > 0.0 ? res * floor(v / res + 0.5) : v;
 }
 
-static int plant_rhs(const nnosc_robot *r, scratch *s, const double *q, const double *qd,
-                     const double *tau, double *qdd) {
+static double norm(const double *v, long n) {
+  double acc = 0.0;
+  long i;
+  for (i = 0; i < n; ++i) acc += v[i] * v[i];
+  return sqrt(acc);
+}
+
+static int fd(sim_t *s, const double *q, const double *qd, const double *tau, double *qdd) {
   s->arg[0] = q; s->arg[1] = qd; s->arg[2] = tau;
   s->res[0] = qdd;
-  return call(&r->fd, s);
+  return R(_fd)(s->arg, s->res, s->iw, s->w, 0);
 }
 
 /* One RK4 step of (q, qd) with tau held. */
-static int plant_step(const nnosc_robot *r, scratch *s, double *q, double *qd, const double *tau,
-                      double h, double *tmp) {
-  double *k1 = tmp, *k2 = tmp + N, *k3 = tmp + 2 * N, *k4 = tmp + 3 * N;
-  double *qa = tmp + 4 * N, *va = tmp + 5 * N;
-  double v1[N], v2[N], v3[N];
+static int plant_step(sim_t *s, const double *tau, double h) {
+  double k1[N], k2[N], k3[N], k4[N], qa[N], va[N], v1[N], v2[N], v3[N];
+  double *q = s->q, *qd = s->qd;
   int i, err = 0;
-  err |= plant_rhs(r, s, q, qd, tau, k1);
+  err |= fd(s, q, qd, tau, k1);
   for (i = 0; i < N; ++i) { qa[i] = q[i] + 0.5 * h * qd[i]; va[i] = qd[i] + 0.5 * h * k1[i]; v1[i] = va[i]; }
-  err |= plant_rhs(r, s, qa, va, tau, k2);
+  err |= fd(s, qa, va, tau, k2);
   for (i = 0; i < N; ++i) { qa[i] = q[i] + 0.5 * h * v1[i]; va[i] = qd[i] + 0.5 * h * k2[i]; v2[i] = va[i]; }
-  err |= plant_rhs(r, s, qa, va, tau, k3);
+  err |= fd(s, qa, va, tau, k3);
   for (i = 0; i < N; ++i) { qa[i] = q[i] + h * v2[i]; va[i] = qd[i] + h * k3[i]; v3[i] = va[i]; }
-  err |= plant_rhs(r, s, qa, va, tau, k4);
+  err |= fd(s, qa, va, tau, k4);
   for (i = 0; i < N; ++i) {
     q[i] += h / 6.0 * (qd[i] + 2.0 * v1[i] + 2.0 * v2[i] + v3[i]);
     qd[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
@@ -122,173 +87,117 @@ static int plant_step(const nnosc_robot *r, scratch *s, double *q, double *qd, c
   return err;
 }
 
-static double quantize(double v, double res) {
-  return res > 0.0 ? res * floor(v / res + 0.5) : v;
+int nnosc_sim_init(void *sim, int controller, const void *params, const double *q0, int n_sub, int log_every) {
+  sim_t *s = (sim_t *)sim;
+  double qm[N];
+  int i;
+  if (!s || !params || !q0 || n_sub < 1 || log_every < 1) return NNOSC_BADARG;
+  memset(s, 0, sizeof *s);
+  s->controller = controller;
+  s->n_sub = n_sub;
+  s->log_every = log_every;
+  switch (controller) {
+    case NNOSC_NN: {
+      const R(_nn_params) *p = (const R(_nn_params) *)params;
+      s->h = p->h; s->enc_res = p->enc_res; s->tau_max = p->tau_max;
+      break;
+    }
+    case NNOSC_ID: {
+      const R(_id_params) *p = (const R(_id_params) *)params;
+      s->h = p->h; s->enc_res = p->enc_res; s->tau_max = p->tau_max;
+      break;
+    }
+    case NNOSC_PD: {
+      const R(_pd_params) *p = (const R(_pd_params) *)params;
+      s->h = p->h; s->enc_res = p->enc_res; s->tau_max = p->tau_max;
+      break;
+    }
+    default: return NNOSC_BADARG;
+  }
+  if (!(s->h > 0.0) || !isfinite(s->h)) return NNOSC_BADARG;
+  s->dt = s->h / n_sub;
+  for (i = 0; i < N; ++i) { s->q[i] = q0[i]; qm[i] = quantize(q0[i], s->enc_res[i]); }
+  if (controller == NNOSC_NN) s->ctrl_status = R(_nn_init)(&s->c.nn, (const R(_nn_params) *)params, qm);
+  if (controller == NNOSC_ID) s->ctrl_status = R(_id_init)(&s->c.id, (const R(_id_params) *)params, qm);
+  if (controller == NNOSC_PD) s->ctrl_status = R(_pd_init)(&s->c.pd, (const R(_pd_params) *)params, qm);
+  return s->ctrl_status ? NNOSC_CONTROLLER : NNOSC_OK;
 }
 
-static double norm(const double *v, long long n) {
-  double acc = 0.0;
-  long long i;
-  for (i = 0; i < n; ++i) acc += v[i] * v[i];
-  return sqrt(acc);
+static void weight_norms(const sim_t *s, double *out) {
+  long off = 0;
+  int i;
+  const double *w = s->controller == NNOSC_NN ? R(_nn_weights)(&s->c.nn) : NULL;
+  for (i = 0; i < 8; ++i) {
+    out[i] = w ? norm(w + off, w_block[i]) : 0.0;
+    off += w_block[i];
+  }
 }
 
-typedef struct {
-  double tau[N], x[N], xest[N], vest[N], wnorm[8];
-} step_out;
-
-/* NN controller: tau from (17), then observer and weights to t + h. */
-static int nn_step(const nnosc_robot *r, const nnosc_config *c, nnosc_state *st, scratch *s,
-                   const double *qm, const double *ref, double h, double *A, double *rhs, double *wdot,
-                   step_out *o) {
-  double F[N], sv[N];
-  int i, j, err = 0;
-  s->arg[0] = qm; s->arg[1] = st->obs; s->arg[2] = st->w; s->arg[3] = ref; s->arg[4] = c->gain_nn;
-  s->res[0] = o->tau; s->res[1] = F; s->res[2] = sv; s->res[3] = o->x; s->res[4] = o->vest;
-  err |= call(&r->nn_control, s);
-  for (i = 0; i < N; ++i) o->xest[i] = st->obs[i];
-
-  s->arg[0] = qm; s->arg[1] = st->obs; s->arg[2] = st->w; s->arg[3] = ref; s->arg[4] = c->gain_nn;
-  s->arg[5] = c->tune;
-  s->res[0] = wdot;
-  err |= call(&r->nn_tuning, s);
-
-  s->arg[0] = qm; s->arg[1] = st->obs; s->arg[2] = ref; s->arg[3] = c->gain_nn;
-  s->res[0] = rhs;
-  err |= call(&r->nn_observer, s);
-  s->res[0] = A;
-  err |= call(&r->nn_observer_jac, s);
-  if (err) return NNOSC_FNERROR;
-  /* (I - h A) d = f; obs += h d */
-  for (j = 0; j < NNOSC_NOBS; ++j)
-    for (i = 0; i < NNOSC_NOBS; ++i) A[i + NNOSC_NOBS * j] = (i == j ? 1.0 : 0.0) - h * A[i + NNOSC_NOBS * j];
-  if (solve(A, rhs, NNOSC_NOBS)) return NNOSC_NONFINITE;
-  for (i = 0; i < NNOSC_NOBS; ++i) st->obs[i] += h * rhs[i];
-  for (i = 0; i < r->nw; ++i) st->w[i] += h * wdot[i];
+int nnosc_sim_run(void *sim, const double *ref, long long n_steps, double *log, long long log_capacity,
+                  long long *steps_done, long long *log_count) {
+  sim_t *s = (sim_t *)sim;
+  long long k;
+  int i, j;
+  if (!s || !ref || !steps_done || !log_count || (log_capacity > 0 && !log)) return NNOSC_BADARG;
+  *steps_done = 0;
+  *log_count = 0;
+  for (k = 0; k < n_steps; ++k) {
+    const double *rk = ref + k * NREF;
+    double qm[N], tau[N], xest[N], wnorm[8], xtrue[N];
+    const double *vest;
+    int sat;
+    for (i = 0; i < N; ++i) qm[i] = quantize(s->q[i], s->enc_res[i]);
+    weight_norms(s, wnorm);
+    if (s->controller == NNOSC_NN) {
+      memcpy(xest, s->c.nn.obs, sizeof xest); /* xhat at t_k, before the step */
+      s->ctrl_status = R(_nn_step)(&s->c.nn, qm, rk, tau);
+      vest = s->c.nn.xhat_dot;
+      sat = s->c.nn.saturated;
+    } else if (s->controller == NNOSC_ID) {
+      s->ctrl_status = R(_id_step)(&s->c.id, qm, rk, tau);
+      memcpy(xest, s->c.id.x, sizeof xest);
+      vest = s->c.id.xd_est;
+      sat = s->c.id.saturated;
+    } else {
+      s->ctrl_status = R(_pd_step)(&s->c.pd, qm, rk, tau);
+      memcpy(xest, s->c.pd.x, sizeof xest);
+      vest = s->c.pd.xd_est;
+      sat = s->c.pd.saturated;
+    }
+    if (s->ctrl_status) return NNOSC_CONTROLLER;
+    if (k % s->log_every == 0 && *log_count < log_capacity) {
+      double *rec = log + *log_count * NNOSC_LOG_WIDTH;
+      if (R(_ctrl_fk)(s->q, xtrue, s->arg, s->res, s->iw, s->w)) return NNOSC_FNERROR;
+      rec[0] = s->t;
+      for (i = 0; i < N; ++i) {
+        rec[1 + i] = s->q[i]; rec[7 + i] = s->qd[i]; rec[13 + i] = xtrue[i]; rec[19 + i] = rk[i];
+        rec[25 + i] = xest[i]; rec[31 + i] = vest[i]; rec[37 + i] = tau[i];
+      }
+      for (i = 0; i < 8; ++i) rec[43 + i] = wnorm[i];
+      rec[51] = sat ? 1.0 : 0.0;
+      ++*log_count;
+    }
+    for (j = 0; j < s->n_sub; ++j)
+      if (plant_step(s, tau, s->dt)) return NNOSC_FNERROR;
+    if (!finite_all(s->q, N) || !finite_all(s->qd, N)) return NNOSC_NONFINITE;
+    s->t += s->h;
+    s->step += 1;
+    ++*steps_done;
+  }
   return NNOSC_OK;
 }
 
-/* ID and PD: backward-difference velocity of encoder-derived x. */
-static int fb_step(const nnosc_robot *r, const nnosc_config *c, nnosc_state *st, scratch *s,
-                   const double *qm, const double *ref, double h, step_out *o) {
-  double xm[N], F[N];
-  int i, err = 0;
-  s->arg[0] = qm; s->res[0] = xm;
-  err |= call(&r->fk, s);
-  if (!st->started) {
-    for (i = 0; i < N; ++i) { st->x_prev[i] = xm[i]; st->xd_est[i] = 0.0; }
-    st->started = 1;
-  }
-  {
-    double a = c->vel_filter_tc > 0.0 ? h / (c->vel_filter_tc + h) : 1.0;
-    for (i = 0; i < N; ++i) {
-      double raw = (xm[i] - st->x_prev[i]) / h;
-      st->xd_est[i] += a * (raw - st->xd_est[i]);
-      st->x_prev[i] = xm[i];
-    }
-  }
-  if (c->controller == NNOSC_ID) {
-    s->arg[0] = qm; s->arg[1] = st->xd_est; s->arg[2] = st->int_e; s->arg[3] = ref; s->arg[4] = c->gain_id;
-    s->res[0] = o->tau; s->res[1] = F; s->res[2] = o->x;
-    err |= call(&r->id_control, s);
-  } else {
-    s->arg[0] = qm; s->arg[1] = st->xd_est; s->arg[2] = ref; s->arg[3] = c->gain_pd;
-    s->res[0] = o->tau; s->res[1] = F; s->res[2] = o->x;
-    err |= call(&r->pd_control, s);
-  }
-  for (i = 0; i < N; ++i) {
-    o->xest[i] = xm[i];
-    o->vest[i] = st->xd_est[i];
-    st->int_e[i] += h * (ref[i] - xm[i]);
-  }
-  return err ? NNOSC_FNERROR : NNOSC_OK;
+double nnosc_sim_time(const void *sim) { return ((const sim_t *)sim)->t; }
+
+void nnosc_sim_plant(const void *sim, double *q, double *qd) {
+  const sim_t *s = (const sim_t *)sim;
+  memcpy(q, s->q, sizeof s->q);
+  memcpy(qd, s->qd, sizeof s->qd);
 }
 
-/* Weight norms at the start of the period, before the tuning step. */
-static void weight_norms(const nnosc_robot *r, const nnosc_state *st, double *out) {
-  long long off = 0;
-  int i;
-  for (i = 0; i < 8; ++i) {
-    out[i] = st->w ? norm(st->w + off, r->w_block[i]) : 0.0;
-    off += r->w_block[i];
-  }
-}
+int nnosc_sim_controller_status(const void *sim) { return ((const sim_t *)sim)->ctrl_status; }
 
-static void write_log(const nnosc_state *st, const double *ref, const double *xtrue, const step_out *o, int sat,
-                      double *rec) {
-  int i;
-  rec[0] = st->t;
-  for (i = 0; i < N; ++i) {
-    rec[1 + i] = st->q[i]; rec[7 + i] = st->qd[i]; rec[13 + i] = xtrue[i]; rec[19 + i] = ref[i];
-    rec[25 + i] = o->xest[i]; rec[31 + i] = o->vest[i]; rec[37 + i] = o->tau[i];
-  }
-  for (i = 0; i < 8; ++i) rec[43 + i] = o->wnorm[i];
-  rec[51] = sat;
-}
-
-int nnosc_run(const nnosc_robot *robot, const nnosc_config *cfg, nnosc_state *state,
-              const double *ref, long long n_steps, double *log, long long log_capacity,
-              double *work, long long *iwork, long long *steps_done, long long *log_count) {
-  long long arg, res, iw, w, k;
-  double *p = work;
-  scratch s;
-  double *A, *rhs, *wdot, *tmp, *xtrue;
-  double h;
-  int i, status = NNOSC_OK;
-
-  *steps_done = 0;
-  *log_count = 0;
-  if (!robot || !cfg || !state || !ref || !work || !iwork || cfg->n_sub < 1 || cfg->dt_plant <= 0.0 ||
-      cfg->log_every < 1 || (cfg->controller == NNOSC_NN && !state->w) ||
-      sizeof(double *) > sizeof(double) || (log_capacity > 0 && !log))
-    return NNOSC_BADARG;
-  sizes(robot, &arg, &res, &iw, &w);
-  s.w = p; p += w;
-  s.arg = (const double **)(void *)p; p += arg;
-  s.res = (double **)(void *)p; p += res;
-  s.iw = iwork;
-  A = p; p += NNOSC_NOBS * NNOSC_NOBS;
-  rhs = p; p += NNOSC_NOBS;
-  wdot = p; p += robot->nw;
-  tmp = p; p += 6 * N;
-  xtrue = p; p += N;
-  h = cfg->n_sub * cfg->dt_plant;
-
-  for (k = 0; k < n_steps; ++k) {
-    const double *rk = ref + k * NNOSC_NREF;
-    double qm[N];
-    step_out o;
-    int sat = 0, j;
-    for (i = 0; i < N; ++i) qm[i] = quantize(state->q[i], cfg->enc_res[i]);
-    weight_norms(robot, state, o.wnorm);
-
-    if (cfg->controller == NNOSC_NN)
-      status = nn_step(robot, cfg, state, &s, qm, rk, h, A, rhs, wdot, &o);
-    else
-      status = fb_step(robot, cfg, state, &s, qm, rk, h, &o);
-    if (status != NNOSC_OK) break;
-    for (i = 0; i < N; ++i) {
-      if (o.tau[i] > cfg->tau_max[i]) { o.tau[i] = cfg->tau_max[i]; sat = 1; }
-      if (o.tau[i] < -cfg->tau_max[i]) { o.tau[i] = -cfg->tau_max[i]; sat = 1; }
-    }
-    if (!finite_all(o.tau, N) || !finite_all(state->obs, NNOSC_NOBS) ||
-        (state->w && !finite_all(state->w, robot->nw))) {
-      status = NNOSC_NONFINITE;
-      break;
-    }
-    if (k % cfg->log_every == 0 && *log_count < log_capacity) {
-      s.arg[0] = state->q; s.res[0] = xtrue;
-      if (call(&robot->fk, &s)) { status = NNOSC_FNERROR; break; }
-      write_log(state, rk, xtrue, &o, sat, log + *log_count * NNOSC_LOG_WIDTH);
-      ++*log_count;
-    }
-    for (j = 0; j < cfg->n_sub; ++j)
-      if (plant_step(robot, &s, state->q, state->qd, o.tau, cfg->dt_plant, tmp)) { status = NNOSC_FNERROR; break; }
-    if (status != NNOSC_OK) break;
-    if (!finite_all(state->q, N) || !finite_all(state->qd, N)) { status = NNOSC_NONFINITE; break; }
-    state->t += h;
-    state->step += 1;
-    ++*steps_done;
-  }
-  return status;
+const double *nnosc_sim_weights(const void *sim) {
+  const sim_t *s = (const sim_t *)sim;
+  return s->controller == NNOSC_NN ? R(_nn_weights)(&s->c.nn) : NULL;
 }
