@@ -111,6 +111,7 @@ def structs(manifest: dict) -> dict[str, list[Field]]:
             Field("xhat_dot", "real", n, "velocity estimate xhat' (28) of the last step [m/s, rad/s]"),
             Field("s", "real", n, "s = r1 + r2 (23) of the last step [m/s, rad/s]"),
             Field("tau", "real", n, "torque of the last step, clipped [N m]"),
+            Field("w_bound", "real", 0, "upper bound on |w| (the finiteness check's)"),
             Field("w_buf", "real", 2 * z["nw"], "weight estimates at cur * NN_NW (see _nn_weights); the "
                   "other half is work"),
             Field("front", "real", z["nfront"], "work: outputs of nn_signals"),
@@ -193,9 +194,9 @@ def _nets(manifest: dict) -> tuple[str, str]:
         l = blocks[f"V_{t}"][0]
         defs.append(_template("nn_net.c.in", NAME=NET_NAMES[t], T=t, L=l, K=k, M=m))
         W, V = offs[f"W_{t}"], offs[f"V_{t}"]
-        op = "=" if t_i == 0 else "+="
-        calls.append(f"  wsum {op} nn_net_{t}({z[t]}, w + {W}, w + {V}, {g[t]}, tune + {t_i * n}, "
-                     f"tune[{4 * n + t_i}], kappa, h, y{t}, wn + {W}, wn + {V}, ctx->hid, ctx->dhid, ctx->wg);")
+        calls.append(f"  b = nn_net_{t}({z[t]}, w + {W}, w + {V}, {g[t]}, tune + {t_i * n}, tune[{4 * n + t_i}], "
+                     f"kappa, h, ctx->w_bound,\n                  y{t}, wn + {W}, wn + {V}, ctx->hid, ctx->dhid, ctx->wg);")
+        calls.append("  bound = (b > bound || b != b) ? b : bound;")
     return "\n".join(defs), "\n".join(calls)
 
 

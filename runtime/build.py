@@ -43,7 +43,8 @@ def _key(sources: list[Path], headers: list[Path], cc: str, flags: tuple[str, ..
 
 
 def shared_library(folder: str | Path, flags: tuple[str, ...] = DEFAULT_FLAGS, jobs: int | None = None,
-                   extra: tuple[tuple[Path, tuple[str, ...]], ...] = (), name: str | None = None) -> Path:
+                   extra: tuple[tuple[Path, tuple[str, ...]], ...] = (), name: str | None = None,
+                   only: tuple[str, ...] | None = None) -> Path:
     """Compile every ``*.c`` of ``folder`` into one shared library; return its path.
 
     Parameters
@@ -54,11 +55,13 @@ def shared_library(folder: str | Path, flags: tuple[str, ...] = DEFAULT_FLAGS, j
     extra : further (source, extra flags) compiled into the same library, with
         ``folder`` on their include path (the simulator core).
     name : library name (default: the folder's).
+    only : file names of the folder to compile (default: every ``*.c``).
     """
     folder = Path(folder)
     headers = sorted(folder.glob("*.h"))
     # (source, flags, headers it may include)
-    units = [(src, tuple(flags), headers) for src in sorted(folder.glob("*.c"))]
+    units = [(src, tuple(flags), headers) for src in sorted(folder.glob("*.c"))
+             if only is None or src.name in only]
     if not units:
         raise BuildError(f"no C sources in {folder}")
     for src, more in extra:

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from nnosc.errors import NnoscError, ShapeError
+from nnosc.runtime import build
 from nnosc.runtime import config as config_mod
 from nnosc.runtime import params as params_mod
 from nnosc.runtime.cstruct import fill, structure
@@ -32,6 +33,14 @@ class ControllerError(NnoscError):
         self.status = status
 
 
+def _float_library(robot: Robot) -> ctypes.CDLL:
+    """The robot's controllers (not its model) compiled with casadi_real = float."""
+    libs = robot.manifest["control"]["libraries"]
+    only = tuple(s for k in ("common", "nn", "id", "pd") for s in libs[k])
+    flags = (*build.DEFAULT_FLAGS, "-Dcasadi_real=float")
+    return ctypes.CDLL(str(build.shared_library(robot.folder, flags, only=only, name=f"{robot.name}-ctrl-float")))
+
+
 class Controller:
     """One generated controller with its own context.
 
@@ -42,26 +51,36 @@ class Controller:
     config : a config dict, a TOML path, or None for the shipped one; gives
         the gains, limits, sample time and initial weights.
     values : optional overrides of params fields, e.g. ``{"w0": w}``.
+    precision : "double", or "float": the controller library compiled with
+        casadi_real = float (as on a microcontroller with a single-precision
+        FPU); inputs are rounded to float, torques returned as float64.
     """
 
     def __init__(self, robot: Robot | str | Path = "puma560", kind: str = "nn", config=None,
-                 values: dict | None = None):
+                 values: dict | None = None, precision: str = "double"):
         if kind not in KINDS:
             raise NnoscError(f"unknown controller '{kind}' (choose from {', '.join(KINDS)})")
+        if precision not in ("double", "float"):
+            raise NnoscError(f"precision must be 'double' or 'float', not '{precision}'")
         self.robot = robot if isinstance(robot, Robot) else load(robot)
         self.kind = kind
         cfg = config if isinstance(config, dict) else config_mod.load(config)
         section = self.robot.manifest["control"]
         structs = section["structs"]
         self._status_names = {v: k for k, v in section["status"].items()}
-        self.params = fill(structure(f"{kind}_params", structs[f"{kind}_params"])(),
+        self.precision = precision
+        real = ctypes.c_double if precision == "double" else ctypes.c_float
+        self._dtype = np.float64 if precision == "double" else np.float32
+        self.params = fill(structure(f"{kind}_params", structs[f"{kind}_params"], real)(),
                            {**params_mod.values(self.robot, cfg, kind), **(values or {})})
-        self._ctx = structure(f"{kind}_ctx", structs[f"{kind}_ctx"])()
+        self._ctx = structure(f"{kind}_ctx", structs[f"{kind}_ctx"], real)()
         self._work = {f[0] for f in structs[f"{kind}_ctx"] if f[3]}
         self.n = self.robot.nq
         self.nref = section["sizes"]["nref"]
-        lib, prefix = self.robot._lib, self.robot.manifest["prefix"]
-        P = ctypes.POINTER(ctypes.c_double)
+        prefix = self.robot.manifest["prefix"]
+        lib = self.robot._lib if precision == "double" else _float_library(self.robot)
+        P = ctypes.POINTER(real)
+        self._P = P
         self._init = getattr(lib, f"{prefix}{kind}_init")
         self._reset = getattr(lib, f"{prefix}{kind}_reset")
         self._step = getattr(lib, f"{prefix}{kind}_step")
@@ -71,7 +90,9 @@ class Controller:
         if kind == "nn":
             self._weights = getattr(lib, f"{prefix}nn_weights")
             self._weights.argtypes, self._weights.restype = [ctypes.c_void_p], P
-        self._tau = np.zeros(self.n)
+            self._set_weights = getattr(lib, f"{prefix}nn_set_weights")
+            self._set_weights.argtypes, self._set_weights.restype = [ctypes.c_void_p, P], ctypes.c_int
+        self._tau = np.zeros(self.n, dtype=self._dtype)
         self._initialized = False
 
     def _check(self, status: int, what: str) -> None:
@@ -80,7 +101,7 @@ class Controller:
             raise ControllerError(f"{self.robot.name}_{self.kind}_{what} returned {name}", status)
 
     def _vec(self, v, n: int, name: str) -> np.ndarray:
-        arr = np.ascontiguousarray(v, dtype=np.float64)
+        arr = np.ascontiguousarray(v, dtype=self._dtype)
         if arr.shape != (n,):
             raise ShapeError(f"{name} must have shape ({n},), got {arr.shape}")
         return arr
@@ -88,7 +109,7 @@ class Controller:
     def reset(self, q_m0) -> None:
         """Start at rest at the encoder reading q_m0 [rad] (initial weights from params)."""
         q = self._vec(q_m0, self.n, "q_m0")
-        P = ctypes.POINTER(ctypes.c_double)
+        P = self._P
         if not self._initialized:
             status = self._init(ctypes.byref(self._ctx), ctypes.byref(self.params), q.ctypes.data_as(P))
         else:
@@ -107,11 +128,11 @@ class Controller:
             raise NnoscError("call reset(q_m0) before step")
         q = self._vec(q_m, self.n, "q_m")
         r = self._vec(ref, self.nref, "ref")
-        P = ctypes.POINTER(ctypes.c_double)
+        P = self._P
         status = self._step(ctypes.byref(self._ctx), q.ctypes.data_as(P), r.ctypes.data_as(P),
                             self._tau.ctypes.data_as(P))
         self._check(status, "step")
-        return self._tau.copy()
+        return self._tau.astype(np.float64)
 
     @property
     def weights(self) -> np.ndarray:
@@ -119,14 +140,23 @@ class Controller:
         if self.kind != "nn":
             raise NnoscError(f"the {self.kind} controller has no weights")
         nw = self.robot.manifest["control"]["sizes"]["nw"]
-        return np.ctypeslib.as_array(self._weights(ctypes.byref(self._ctx)), (nw,)).copy()
+        return np.ctypeslib.as_array(self._weights(ctypes.byref(self._ctx)), (nw,)).astype(np.float64)
+
+    def set_weights(self, w) -> None:
+        """Replace the weight estimates (a warm start), after reset."""
+        if self.kind != "nn":
+            raise NnoscError(f"the {self.kind} controller has no weights")
+        if not self._initialized:
+            raise NnoscError("call reset(q_m0) before set_weights")
+        arr = self._vec(w, self.robot.manifest["control"]["sizes"]["nw"], "w")
+        self._check(self._set_weights(ctypes.byref(self._ctx), arr.ctypes.data_as(self._P)), "set_weights")
 
     @property
     def observer(self) -> np.ndarray:
         """Observer state (xhat, z, int e) (NN), a copy."""
         if self.kind != "nn":
             raise NnoscError(f"the {self.kind} controller has no observer")
-        return np.array(self._ctx.obs[:])
+        return np.array(self._ctx.obs[:], dtype=np.float64)
 
     def state(self) -> dict:
         """Everything the controller keeps between samples, as arrays (copies).

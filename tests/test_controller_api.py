@@ -16,6 +16,10 @@ from nnosc.runtime.sim import Simulator
 from conftest import rng
 
 BIG = np.full(6, 1e9)  # torque limits that never clip
+# Float vs double torques along the paper run, as a fraction of the limit:
+# measured 2.65e-3 (0.35 N m; relative to |tau| with a 1 % floor: 0.26, at
+# near-zero torques); bound about 4x. Closed loop: tests/test_embedded_example.py.
+FLOAT_MAX_FRAC = 1e-2
 
 
 def rel_err(a, b) -> float:
@@ -37,10 +41,8 @@ def _random_state(puma, g):
 
 
 def _set_nn_state(ctrl, obs, w):
-    ctrl._ctx.obs[:] = obs.tolist()
-    nw = w.size
-    ctrl._ctx.w_buf[:nw] = w.tolist()
-    ctrl._ctx.cur = 0
+    ctrl._ctx.obs[:] = obs.tolist()  # no API for the observer state: tests only
+    ctrl.set_weights(w)
 
 
 def test_fused_nn_step_equals_the_reference_terms(puma, cfg):
@@ -147,6 +149,42 @@ def test_bad_input_returns_an_error_zero_torque_and_keeps_the_state(puma, cfg, k
     assert np.all(np.isfinite(ctrl.step(qs[4], rs[4])))
 
 
+def test_set_weights_refuses_nonfinite(puma, cfg):
+    ctrl = nnosc.Controller(puma, "nn", cfg)
+    ctrl.reset(np.array([0.0, 0.7, -2.9, 0.0, 0.7, 0.0]))
+    w = ctrl.weights
+    bad = w.copy()
+    bad[7] = np.nan
+    with pytest.raises(ControllerError, match="EINPUT"):
+        ctrl.set_weights(bad)
+    assert np.array_equal(ctrl.weights, w)
+
+
+def test_weight_overflow_is_caught(puma, cfg):
+    """Only the new weights overflow (torque finite): the step reports
+    ENONFINITE and keeps the state. V_g = 1e10 saturates the g_x network
+    (sigma' = 0, W_g = 0 so its output is 0), and G_g = 1e305 makes the leak
+    factor 1 - h G kappa = -1e300, so V_g -> -1e300 V_g overflows."""
+    g_ = nnosc.Controller(puma, "nn", cfg)
+    tune = np.array(g_.params.tune[:])
+    tune[4 * 6 + 2] = 1e305
+    ctrl = nnosc.Controller(puma, "nn", cfg, values={"tune": tune})
+    qs, rs = _inputs(puma, 2, 9)
+    ctrl.reset(qs[0])
+    w = ctrl.weights
+    w[980:1050] = 1e10  # V_g (7 x 10)
+    ctrl.set_weights(w)
+    before = ctrl.state()
+    with pytest.raises(ControllerError, match="ENONFINITE"):
+        ctrl.step(qs[1], rs[1])
+    assert _same_state(ctrl.state(), before)
+    # the same weights with the shipped rates step fine: only the overflow was refused
+    ok = nnosc.Controller(puma, "nn", cfg)
+    ok.reset(qs[0])
+    ok.set_weights(w)
+    assert np.all(np.isfinite(ok.step(qs[1], rs[1]))) and np.all(np.isfinite(ok.weights))
+
+
 def test_bad_params_are_refused(puma, cfg):
     ctrl = nnosc.Controller(puma, "nn", cfg, values={"h": -1e-3})
     with pytest.raises(ControllerError, match="EBADARG"):
@@ -207,3 +245,24 @@ def test_nn_library_is_lean(puma):
     assert set(libs["common"]) == {"puma560_fk.c", "puma560_ctrl_util.c"}
     every = {s for v in libs.values() for s in v}
     assert every == {p.name for p in puma.folder.glob("*.c")}
+
+
+def test_float_controller_along_the_paper_run(puma, cfg, capsys):
+    """The float build of the NN controller, fed the encoder readings and
+    references of the double closed loop (the whole paper run), stays close
+    to the double controller's torques."""
+    log, _ = experiment.run(puma, cfg, "nn", simulator=Simulator(puma))
+    setup, _ = experiment.prepare(puma, cfg, "nn")
+    ctrl = nnosc.Controller(puma, "nn", cfg, precision="float")
+    res = np.array(nnosc.Controller(puma, "nn", cfg).params.enc_res[:])
+    qm = res * np.floor(log["q"] / res + 0.5)
+    ctrl.reset(qm[0])
+    tau = np.array([ctrl.step(qm[k], setup.ref[k]) for k in range(len(qm))])
+    tau_max = np.asarray(cfg["simulation"]["torque_limit"])
+    dev = np.abs(tau - log["tau"])
+    frac = (dev / tau_max).max()
+    rel = (dev / np.maximum(np.abs(log["tau"]), 0.01 * tau_max)).max()
+    with capsys.disabled():
+        print(f"\nfloat vs double NN controller over {len(qm)} steps: max |d tau| = {dev.max():.3g} N m "
+              f"({frac:.2e} of the limit), max relative {rel:.2e} (floor 1 % of the limit)")
+    assert frac < FLOAT_MAX_FRAC

@@ -13,6 +13,14 @@ Modules, one concept each:
     an independent sympy Euler-Lagrange model of the PUMA 560.
 ``observer``
     the observer error dynamics (30)-(32) and its use as a velocity estimator.
+``gains``
+    Theorem 1's gain condition (51) for a config.
+``lyapunov``
+    V of (61), its exact rate, Theorem 1's certificate b_y (74) < y_max
+    (72), and the decrease of V measured on shells of ||y||.
+``certify``
+    the gains a certificate would need (IPOPT) and the effect of a length
+    scale for the rotational coordinates.
 ``report``
     runs everything, formats a table or JSON, and the ``verify`` subcommand.
 """

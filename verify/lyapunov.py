@@ -1,4 +1,9 @@
-r"""Theorem 1: the Lyapunov function (61) decreases outside the ball b_y (74).
+r"""Theorem 1: the Lyapunov function (61), its exact rate, the certificate b_y (74) < y_max (72), and
+the decrease region measured.
+
+Checks: :func:`lyapunov_theorem1` (the theorem's condition, with the
+corrections of NOTES section 3) and :func:`lyapunov_empirical` (dV/dt < 0
+on shells of ||y||, measured).
 
 Closed loop (plant (1) in joint space, controller (17), observer (28)-(32),
 tuning laws (52)-(59) integrated as estimates, NOTES section 3):
@@ -320,7 +325,8 @@ def rate_terms(robot, s: State, ideal_w: np.ndarray, gain: np.ndarray, tune: np.
         kappa    = kappa <Z_tilde, Z_hat>
 
     Their sum equals :func:`lyapunov_rate` when the loop runs V's gains.
-    Also returned: the norms ||Delta f||, ||w||, ||xi|| [N, N m mixed].
+    Also returned: the norms ||Delta f||, ||w||, ||xi|| [N, N m mixed] and,
+    under ``vectors``, the vectors themselves.
     """
     layout = robot.manifest["nn_layout"]
     kind = layout["activation"]
@@ -357,6 +363,7 @@ def rate_terms(robot, s: State, ideal_w: np.ndarray, gain: np.ndarray, tune: np.
         "df_norm": float(np.linalg.norm(df)),
         "w_norm": float(np.linalg.norm(eta - xi)),
         "xi_norm": float(np.linalg.norm(xi)),
+        "vectors": {"df": df, "w": eta - xi, "xi": xi},  # for a change of coordinates (rescaled norms)
     }
 
 
@@ -412,39 +419,7 @@ def config_gains(cfg):
     return config_mod.gains(cfg)
 
 
-# ---------------------------------------------------------------- constants and b_y
-
-def psi_min(K_vm: float, c2: float, p: float) -> float:
-    r"""Smallest eigenvalue of Psi (72) = [[K_v,m, -p/2], [-p/2, c2]], c2 = M_m l_D,m - K_v,M."""
-    return float(np.linalg.eigvalsh(np.array([[K_vm, -0.5 * p], [-0.5 * p, c2]]))[0])
-
-
-def bounds(K_vm: float, c2: float, B_xM: float, xd_M: float, zeta_M: float, kappa: float, Z_M: float) -> dict:
-    r"""Psi_m (72), b_y (74) and b_Z (75) from the constants of Theorem 1.
-
-    p = B_x,M (||r_1|| + ||r_2|| + 2 xd_M) grows with y; its smallest value,
-    p_0 = 2 B_x,M xd_M (y -> 0), gives the largest Psi_m, so Psi_m(p_0) is
-    used (b_y below is then a lower estimate of the paper's). Psi is
-    positive definite only for p < p_lim = 2 sqrt(K_v,m c2). If Psi(p_0) is
-    indefinite the theorem gives no ball (``psi_pd`` False) and b_y is
-    reported with Psi at p = 0, the radius the gains would give without the
-    Coriolis coupling of (64):
-
-        b_y = sqrt(zeta_M^2 / (4 Psi_m^2) + kappa Z_M^2 / (4 Psi_m)) + zeta_M / (2 Psi_m)   (74)
-        b_Z = sqrt(zeta_M^2 / (4 kappa Psi_m) + Z_M^2 / 4) + Z_M / 2                        (75)
-    """
-    p0 = 2.0 * B_xM * xd_M
-    p_lim = 2.0 * np.sqrt(K_vm * c2) if c2 > 0 else 0.0
-    psi0 = psi_min(K_vm, c2, p0)
-    pd = psi0 > 0
-    psi = psi0 if pd else psi_min(K_vm, c2, 0.0)
-    if not psi > 0:
-        raise VerifyError(f"Psi (72) is indefinite even at p = 0: M_m l_D,m - K_v,M = {c2:.4g} (condition (51))")
-    b_y = np.sqrt(zeta_M**2 / (4 * psi**2) + kappa * Z_M**2 / (4 * psi)) + zeta_M / (2 * psi)
-    b_Z = (np.sqrt(zeta_M**2 / (4 * kappa * psi) + Z_M**2 / 4) if kappa > 0 else np.inf) + Z_M / 2
-    return {"p_0": p0, "p_lim": p_lim, "psi_m_p0": psi0, "psi_m": psi, "psi_pd": bool(pd),
-            "b_y": float(b_y), "b_Z": float(b_Z)}
-
+# ---------------------------------------------------------------- constants
 
 def constants(robot, cfg: dict, ideal: Ideal, region: list[State], rng: np.random.Generator) -> dict:
     r"""The constants of Theorem 1, estimated over sampled task-region states.
@@ -478,101 +453,376 @@ def constants(robot, cfg: dict, ideal: Ideal, region: list[State], rng: np.rando
     return c
 
 
-# ---------------------------------------------------------------- the check
+# ---------------------------------------------------------------- Theorem 1: b_y (74) and y_max (72)
 
 TERMS = ("quad", "coriolis", "friction", "w", "xi", "kappa")  # of (62) + (67), :func:`rate_terms`
-REASONS = ("psi_indefinite", "xd_M_exceeded", "zeta_friction_exceeded", "friction_sign_mismatch",
-           "w_M_exceeded", "xi_M_exceeded", "Z_tilde_below_b_Z")
+
+SQRT2 = float(np.sqrt(2.0))
 
 
-def _reasons(robot, s: State, t: dict, c: dict, b: dict, gain, ideal_w) -> dict:
-    """Which assumption of the proof fails at one state (flags of :data:`REASONS`)."""
-    e = errors(robot, s, gain)
-    p = c["B_xM"] * (np.linalg.norm(e["r1"]) + np.linalg.norm(e["r2"]) + 2 * np.linalg.norm(e["xdot"]))
-    qhd = np.linalg.solve(e["J"], e["xhat_dot"])
-    return {
-        "psi_indefinite": psi_min(c["K_vm"], c["M_m"] * c["l_Dm"] - c["K_vM"], p) <= 0,
-        "xd_M_exceeded": np.linalg.norm(e["xdot"]) > c["xd_M"],
-        "zeta_friction_exceeded": t["df_norm"] > c["zeta_friction"],
-        "friction_sign_mismatch": bool(np.any(np.sign(s.qd) != np.sign(qhd))),
-        "w_M_exceeded": t["w_norm"] > c["w_M"],
-        "xi_M_exceeded": t["xi_norm"] > c["xi_M"],
-        "Z_tilde_below_b_Z": np.linalg.norm(ideal_w - s.w) < b["b_Z"],
-    }
+def psi_min(K_vm: float, c2, p):
+    r"""Smallest eigenvalue of Psi (72) = [[K_v,m, -p/2], [-p/2, c2]], c2 = M_m l_D,m - K_v,M.
+
+    Closed form of a symmetric 2 x 2 matrix, vectorized over p [1/s-like,
+    mixed units].
+    """
+    p = np.asarray(p, float)
+    out = 0.5 * (K_vm + c2) - np.sqrt(0.25 * (K_vm - c2) ** 2 + 0.25 * p**2)
+    return float(out) if out.ndim == 0 else out
 
 
-def lyapunov_decrease(robot, cfg: dict, samples: int = 200, seed: int = 0, ideal: Ideal | None = None,
-                      gain: np.ndarray | None = None, tune: np.ndarray | None = None) -> dict:
-    r"""Theorem 1: is dV/dt < 0 at sampled states with ||y|| > b_y?
+def coupling(B_xM: float, xd_M: float, y_norm):
+    r"""p of (71)-(72) at ||y||: p = B_x,M (||r_1|| + ||r_2|| + 2 xd_M) <= B_x,M (sqrt(2) ||y|| + 2 xd_M).
 
-    1. Ideal weights (:func:`fit_ideal`) unless given.
-    2. ``samples`` task-region states (:func:`sample_states`, y ~ N(0, 0.05^2))
-       give the constants (:func:`constants`), then Psi_m, b_y, b_Z
-       (:func:`bounds`).
-    3. ``samples`` states with ||y|| = b_y (1 + u), u ~ U(0, 1), and dV/dt
-       evaluated exactly (:func:`lyapunov_rate`).
+    (64) multiplies ||r_1|| ||r_2|| by B_x,M (||r_1|| + ||r_2|| + 2 xd_M);
+    over a shell ||y|| = const the sum ||r_1|| + ||r_2|| reaches sqrt(2) ||y||
+    (r_1, r_2 of equal norm), so that is the p Psi must tolerate there.
+    """
+    return B_xM * (SQRT2 * np.asarray(y_norm, float) + 2.0 * xd_M)
+
+
+def zeta_y(zeta_friction: float, w_M: float, xi_M: float) -> float:
+    r"""The constant of the linear term of (71), corrected.
+
+    (66) + (67) give (zeta_f + w_M) ||r_1|| + (zeta_f + w_M + 2 xi_M) ||r_2||.
+    (71) and (73) bound this by zeta_M ||y|| with zeta_M = zeta_f + w_M +
+    2 xi_M, which is false in general (r_1, r_2 of equal norm); Cauchy-Schwarz
+    gives the tight constant sqrt(a^2 + b^2) <= sqrt(2) zeta_M (NOTES section 3:
+    the misprint of (71)/(73) needs a factor up to sqrt(2)).
+    """
+    a = zeta_friction + w_M
+    return float(np.hypot(a, a + 2.0 * xi_M))
+
+
+def b_y_74(psi_m: float, zeta: float, kappa: float, Z_M: float) -> float:
+    r"""b_y of (74) for a given Psi_m > 0 (inf otherwise).
+
+    b_y = sqrt(zeta^2 / (4 Psi_m^2) + kappa Z_M^2 / (4 Psi_m)) + zeta / (2 Psi_m)   (74)
+
+    with zeta the corrected constant of :func:`zeta_y`. It is the radius
+    beyond which (73) is negative *whatever* ||Z_tilde|| is: (74) and (75)
+    are alternatives (each alone makes (73) negative), so the "and" printed
+    between them is an "or" (NOTES section 3), and b_y needs no assumption on
+    ||Z_tilde||.
+    """
+    if not psi_m > 0:
+        return float("inf")
+    return float(np.sqrt(zeta**2 / (4 * psi_m**2) + kappa * Z_M**2 / (4 * psi_m)) + zeta / (2 * psi_m))
+
+
+def _breaking(name, lhs, rhs, text):
+    return {"inequality": name, "lhs": float(lhs), "rhs": float(rhs), "shortfall": float(lhs - rhs), "detail": text}
+
+
+def theorem1_bounds(c: dict, grid: int = 4000) -> dict:
+    r"""The annulus in which Theorem 1 proves dV/dt < 0, from its constants.
+
+    With c2 = M_m l_D,m - K_v,M, p(||y||) of :func:`coupling` and zeta of
+    :func:`zeta_y`, (71)-(73) give, for every Z_tilde,
+
+        dV/dt <= -Psi_m(p(||y||)) ||y||^2 + zeta ||y|| + kappa Z_M^2 / 4 =: -g(||y||),
+
+    so dV/dt < 0 wherever g > 0. Psi of (72) is positive definite only while
+    p(||y||) < p_lim = 2 sqrt(K_v,m c2), i.e. for ||y|| < y_max =
+    sqrt(2) (sqrt(K_v,m c2) / B_x,M - xd_M): p grows with ||y||, so checking
+    Psi at p_0 = p(0) alone is not enough. b_y is the smallest ||y|| with g > 0
+    (the fixed point of (74) with Psi_m taken at p(b_y)); y_upper the end of
+    that interval (<= y_max). The annulus (b_y, y_upper) is non-empty exactly
+    when (74) holds with a Psi that is still positive definite there.
 
     Parameters
     ----------
-    robot : loaded robot (``nnosc.load``); cfg : experiment config.
-    gain, tune : closed-loop gain (30) and tune (29) vectors, default the
-        config's; V, its rates and the constants always use the config's.
+    c : constants (:func:`constants` keys): K_vm, K_vM [N s/m mixed],
+        l_Dm [1/s], M_m [kg mixed], B_xM, xd_M [m/s mixed], zeta_friction,
+        w_M, xi_M [N mixed], kappa [1/s], Z_M [1].
+    grid : points of the search for g > 0 on (0, y_max).
 
     Returns
     -------
-    Result ``lyapunov_decrease``: ``value`` the fraction of states with
-    dV/dt < 0, ``bound`` b_y; passed if Psi (72) is positive definite at
-    p_0, (51) holds and every state decreases. Extras: ``constants``,
-    ``bounds``, ``epsilon``, ``terms_at_failures`` (mean of each term of
-    (62)+(67) where dV/dt >= 0), ``dominant_term`` (how often each is the
-    largest there), ``reasons`` (how many of the failing and of the
-    decreasing states break each assumption of the proof: Psi(p) indefinite
-    at the state's p, a constant of :func:`constants` exceeded, a sign
-    mismatch of q' and qhat' (Coulomb friction), ||Z_tilde|| < b_Z),
-    ``region_fraction`` (dV/dt < 0 among the task-region states, inside
-    b_y, where the theorem allows growth), ``worst`` (largest dV/dt / V
-    and that state's ||y||).
+    dict: ``c2``, ``p_0``, ``p_lim``, ``psi_m_p0``, ``zeta`` (corrected),
+    ``zeta_M_printed`` (zeta_f + w_M + 2 xi_M), ``b_y_p0`` ((74) with Psi at
+    p_0, a lower bound of any b_y), ``b_y``, ``y_max``, ``y_upper``
+    [(m/s, rad/s) mixed], ``b_Z`` (75), ``annulus`` (bool) and
+    ``breaking_inequality`` (None or the first of (51), (72), (74) that
+    fails: ``inequality``, ``lhs``, ``rhs``, ``shortfall`` = lhs - rhs > 0,
+    ``detail``): (51) K_v,M / M_m against l_D,m [1/s]; (72) p_0 against
+    p_lim; (74) kappa Z_M^2 / 4 against the largest Psi_m(p(||y||)) ||y||^2
+    - zeta ||y|| over ||y|| < y_max [W-like, mixed units].
+    """
+    K, B, xd = c["K_vm"], c["B_xM"], c["xd_M"]
+    c2 = c["M_m"] * c["l_Dm"] - c["K_vM"]
+    zeta = zeta_y(c["zeta_friction"], c["w_M"], c["xi_M"])
+    kz = c["kappa"] * c["Z_M"] ** 2 / 4.0
+    p0 = float(coupling(B, xd, 0.0))
+    p_lim = 2.0 * np.sqrt(K * c2) if c2 > 0 else 0.0
+    psi0 = psi_min(K, c2, p0)
+    y_max = max(0.0, SQRT2 * (np.sqrt(K * max(c2, 0.0)) / B - xd)) if B > 0 else np.inf
+    out = {"c2": c2, "p_0": p0, "p_lim": p_lim, "psi_m_p0": psi0, "zeta": zeta,
+           "zeta_M_printed": c["zeta_friction"] + c["w_M"] + 2 * c["xi_M"],
+           "b_y_p0": b_y_74(psi0, zeta, c["kappa"], c["Z_M"]), "y_max": float(y_max),
+           "b_y": float("inf"), "y_upper": 0.0, "annulus": False, "breaking_inequality": None}
+    psi_b = psi0 if psi0 > 0 else 0.0
+    out["b_Z"] = (float(np.sqrt(zeta**2 / (4 * c["kappa"] * psi_b) + c["Z_M"] ** 2 / 4) + c["Z_M"] / 2)
+                  if psi_b > 0 and c["kappa"] > 0 else float("inf"))  # (75)
+    if not c2 > 0:
+        out["breaking_inequality"] = _breaking(
+            "(51)", c["K_vM"] / c["M_m"], c["l_Dm"], "l_D,m > K_v,M / M_m fails: M_m l_D,m - K_v,M "
+            f"= {c2:.4g}; Psi (72) is indefinite for every y")
+        return out
+    if not psi0 > 0:
+        out["breaking_inequality"] = _breaking(
+            "(72)", p0, p_lim, f"Psi indefinite already at y -> 0: p_0 = 2 B_x,M xd_M = {p0:.4g} >= "
+            f"2 sqrt(K_v,m (M_m l_D,m - K_v,M)) = {p_lim:.4g}")
+        return out
+    r = np.geomspace(y_max * 1e-9, y_max * (1 - 1e-12), grid) if np.isfinite(y_max) else np.geomspace(1e-9, 1e9, grid)
+
+    def g(x):
+        return psi_min(K, c2, coupling(B, xd, x)) * x**2 - zeta * x - kz
+
+    pos = np.flatnonzero(g(r) > 0)
+    if pos.size == 0:
+        i = int(np.argmax(g(r)))
+        out["breaking_inequality"] = _breaking(  # (73) needs Psi_m y^2 - zeta y > kappa Z_M^2 / 4
+            "(74)", kz, g(r[i]) + kz,
+            f"no ||y|| < y_max = {y_max:.4g} satisfies (74) with Psi at p(||y||); even with Psi at p_0, "
+            f"b_y = {out['b_y_p0']:.4g}; best margin of (73): {g(r[i]):.4g} at ||y|| = {r[i]:.4g}")
+        return out
+    from scipy.optimize import brentq
+
+    i0 = pos[0]
+    i1 = i0 + int(np.argmin(np.diff(pos) == 1)) if np.any(np.diff(pos) != 1) else pos[-1]
+    b_y = brentq(g, r[i0 - 1], r[i0]) if i0 > 0 else r[0]
+    y_up = brentq(g, r[i1], r[i1 + 1]) if i1 + 1 < r.size else float(y_max)
+    out.update(b_y=float(b_y), y_upper=float(y_up), annulus=bool(b_y < y_up))
+    return out
+
+
+def _constant_excess(robot, states, c, gain, tune, ideal_w) -> dict:
+    """Largest ratio, over states, of each state's value to its constant (> 1: the bound fails there)."""
+    worst = {"xd_M": 0.0, "zeta_friction": 0.0, "w_M": 0.0, "xi_M": 0.0, "M_m": 0.0}
+    for s in states:
+        e = errors(robot, s, gain)
+        t = rate_terms(robot, s, ideal_w, gain, tune)
+        vals = {"xd_M": np.linalg.norm(e["xdot"]), "zeta_friction": t["df_norm"], "w_M": t["w_norm"],
+                "xi_M": t["xi_norm"]}
+        for k, v in vals.items():
+            worst[k] = max(worst[k], v / c[k] if c[k] > 0 else np.inf)
+        worst["M_m"] = max(worst["M_m"], c["M_m"] / np.linalg.eigvalsh(robot.Mx(s.q))[0])
+    return {k: float(v) for k, v in worst.items()}
+
+
+def _task_box(qs, margin: float = 4 * SCALES["q"]):
+    """Joint box enclosing the path's configurations and the sampled perturbations [rad]."""
+    return qs.min(axis=0) - margin, qs.max(axis=0) + margin
+
+
+def lyapunov_theorem1(robot, cfg: dict, samples: int = 200, seed: int = 0, ideal: Ideal | None = None,
+                      optimize: bool = False, starts: int = 2, require_certificate: bool = False) -> dict:
+    r"""Theorem 1 checked as stated: is the annulus b_y < ||y|| < y_upper non-empty?
+
+    1. Constants (:func:`constants`) over ``samples`` task-region states.
+       With ``optimize``, M_m (7) and B_x,M (15) are also searched by IPOPT
+       (:mod:`nnosc.verify.worst_case`) over the joint box enclosing the
+       task region and the bounds recomputed with the worse of sample and
+       search (``worst_case``). The box holds configurations the task never
+       visits, so it is reported beside the sampled figures, not instead.
+    2. b_y, y_max, y_upper (:func:`theorem1_bounds`, with the sqrt(2) and
+       "or" corrections of (71), (73), (74)).
+    3. If the annulus is non-empty, ``samples`` states with ||y|| uniform
+       in it check that the constants still bound what they stand for there
+       (||xdot|| <= xd_M, ||Delta f|| <= zeta_f, ||w|| <= w_M,
+       ||xi|| <= xi_M, lambda_min M_x >= M_m): the proof needs them over the
+       region it is applied to, not only near the path.
+
+    Returns
+    -------
+    Result ``lyapunov_theorem1``: ``value`` b_y, ``bound`` y_max [(m/s,
+    rad/s) mixed], passed = ``certified``. Extras: ``b_y`` (inf: no ball),
+    ``b_y_p0`` ((74) with Psi at p_0, the radius a check at p_0 alone would give), ``y_max``,
+    ``y_upper``, ``certified``, ``breaking_inequality`` (None when
+    certified), ``constants``, ``bounds``, ``sources`` (where each
+    constant came from), ``excess`` (step 3's ratios), ``worst_case``
+    (None, or the constants, bounds and annulus with the IPOPT figures).
+    ``expected_to_fail`` unless ``require_certificate``: the absence of a
+    certificate is reported, not counted as a failure.
     """
     if samples < 1:
         raise VerifyError("samples must be at least 1")
     rng = np.random.default_rng(seed)
     ideal = fit_ideal(robot, cfg, seed=seed) if ideal is None else ideal
     g = config_gains(cfg)
-    lg = g.nn if gain is None else np.asarray(gain, float)
-    lt = g.tune if tune is None else np.asarray(tune, float)
     pd = path(robot, cfg)
     region = sample_states(robot, cfg, ideal, samples, rng, path_data=pd)
     c = constants(robot, cfg, ideal, region, rng)
-    b = bounds(c["K_vm"], c["M_m"] * c["l_Dm"] - c["K_vM"], c["B_xM"], c["xd_M"], c["zeta_M"],
-               c["kappa"], c["Z_M"])
-    states = sample_states(robot, cfg, ideal, samples, rng, b["b_y"] * (1 + rng.uniform(size=samples)), pd)
-    vdot = np.array([lyapunov_rate(robot, s, ideal.w, g.nn, g.tune, lg, lt) for s in states])
-    V = np.array([lyapunov(robot, s, ideal.w, g.nn, g.tune) for s in states])
-    down = vdot < 0
-    frac = float(down.mean())
-    counts = {k: [0, 0] for k in REASONS}  # [among V' >= 0, among V' < 0]
-    terms, dominant = [], {k: 0 for k in TERMS}
-    for s, d in zip(states, down):
-        t = rate_terms(robot, s, ideal.w, g.nn, g.tune)
-        for k, v in _reasons(robot, s, t, c, b, g.nn, ideal.w).items():
-            counts[k][int(d)] += int(v)
-        if not d:
-            terms.append([t[k] for k in TERMS])
-            dominant[max(TERMS, key=t.get)] += 1
-    mean_terms = dict(zip(TERMS, np.mean(terms, axis=0) if terms else np.zeros(len(TERMS))))
-    region_frac = float(np.mean([lyapunov_rate(robot, s, ideal.w, g.nn, g.tune, lg, lt) < 0 for s in region]))
-    i = int(np.argmax(vdot / V))
-    ok = b["psi_pd"] and c["margin_51"] > 0 and frac == 1.0
-    top = max(dominant, key=dominant.get)
-    detail = (f"{frac:.3f} of {samples} states with ||y|| in (b_y, 2 b_y] decrease; b_y = {b['b_y']:.4g}"
-              f"{'' if b['psi_pd'] else ' (Psi at p = 0)'}; Psi_m(p_0) = {b['psi_m_p0']:.4g} "
-              f"(p_0 = {b['p_0']:.4g} vs p_lim = {b['p_lim']:.4g}"
-              f"{': (72) indefinite for every y' if not b['psi_pd'] else ''})"
-              + (f"; largest positive term at {dominant[top]} of {len(terms)} failures: {top}" if terms else ""))
-    e_w = errors(robot, states[i], g.nn)
-    return result("lyapunov_decrease", ok, frac, b["b_y"], detail, constants=c, bounds=b,
-                  epsilon=ideal.epsilon, region_fraction=region_frac, failing=len(terms),
-                  reasons={k: {"failing": v[0], "decreasing": v[1]} for k, v in counts.items()},
-                  terms_at_failures=mean_terms, dominant_term=dominant,
-                  worst={"vdot_over_V": float(vdot[i] / V[i]),
-                         "y_norm": float(np.linalg.norm(np.r_[e_w["r1"], e_w["r2"]]))})
+    sources = {k: "samples" for k in ("M_m", "B_xM", "xd_M", "zeta_friction", "w_M", "xi_M")}
+    sources.update(Z_M="ideal-weight fit", K_vm="config", K_vM="config", l_Dm="config", kappa="config")
+    worst = None
+    if optimize:  # the same theorem with M_m, B_x,M at their IPOPT worst cases over the task box
+        from nnosc.verify import properties as props
+        from nnosc.verify import worst_case
+
+        m, d = props.model(robot, "analytic"), worst_case.derivs(robot, "analytic")
+        lo, hi = _task_box(pd[2])
+        qs = [s.q for s in region]
+        xds = [errors(robot, s, g.nn)["xd_r"] for s in region]
+        kw = dict(starts=starts, cond_max=cfg["trajectory"]["cond_max"])
+        cw = dict(c)
+        cw["M_m"] = min(c["M_m"], worst_case.eig_extreme(m, d, qs, lo, hi, "min", **kw)["value"])
+        cw["B_xM"] = max(c["B_xM"], worst_case.bx_norm_max(m, d, qs, xds, lo, hi, **kw)["value"])
+        cw["margin_51"] = cw["l_Dm"] - cw["K_vM"] / cw["M_m"]
+        bw = theorem1_bounds(cw)
+        worst = {"constants": cw, "bounds": bw, "box": [lo, hi],
+                 "sources": {"M_m": "IPOPT over the task box", "B_xM": "IPOPT over the task box"},
+                 "annulus": bw["annulus"], "breaking_inequality": bw["breaking_inequality"]}
+    b = theorem1_bounds(c)
+    excess = {}
+    if b["annulus"]:
+        radii = b["b_y"] + (b["y_upper"] - b["b_y"]) * rng.uniform(size=samples)
+        excess = _constant_excess(robot, sample_states(robot, cfg, ideal, samples, rng, radii, pd), c,
+                                  g.nn, g.tune, ideal.w)
+        k = max(excess, key=excess.get)
+        if excess[k] > 1.0:
+            b["breaking_inequality"] = _breaking(
+                "constants", excess[k], 1.0, f"{k} does not bound the states of the annulus: "
+                f"{excess[k]:.4g} x the constant measured near the path")
+    certified = b["annulus"] and b["breaking_inequality"] is None
+    br = b["breaking_inequality"]
+    detail = (f"b_y = {b['b_y']:.4g}, y_max = {b['y_max']:.4g}, y_upper = {b['y_upper']:.4g}: "
+              + ("certified" if certified else f"no certificate, {br['inequality']} breaks: {br['detail']}"))
+    return result("lyapunov_theorem1", certified, b["b_y"] if np.isfinite(b["b_y"]) else b["b_y_p0"],
+                  b["y_max"], detail, expected_to_fail=not require_certificate,
+                  reason=None if certified else detail, b_y=b["b_y"], b_y_p0=b["b_y_p0"], y_max=b["y_max"],
+                  y_upper=b["y_upper"],
+                  certified=certified, breaking_inequality=br, constants=c, bounds=b, sources=sources,
+                  excess=excess, worst_case=worst, epsilon=ideal.epsilon)
+
+
+# ---------------------------------------------------------------- the decrease, measured
+
+def run_y_norms(robot, cfg: dict, seconds: float | None = None) -> np.ndarray:
+    r"""||y|| = ||(r_1, r_2)|| along a simulated run of the NN controller [(m/s, rad/s) mixed].
+
+    Runs :func:`nnosc.runtime.experiment.run` (encoders, zero-order hold,
+    weights from zero) and rebuilds, per logged control step, r_1 = xd_r -
+    xdot (20) and r_2 = xdot - xd_0 (22) with xdot = J_a(q) q' (true),
+    xd_r = xd_d + Lambda_1 (x_d - xhat) + Lambda_i int e (19) and xd_0 =
+    xhat' - Lambda_2 (x - xhat) (21); int e of e = x_d - x by the rectangle
+    rule at the log's step (the controller integrates the measured x).
+    """
+    from nnosc.runtime import experiment
+
+    log, _ = experiment.run(robot, cfg, "nn", seconds=seconds)
+    lam1, lami, lam2, _, _ = _split_gain(config_gains(cfg).nn)
+    t = log["t"]
+    h = float(t[1] - t[0])
+    ref = experiment.reference(robot, cfg, t)
+    e = log["x_d"] - log["x"]
+    ie = np.cumsum(e, axis=0) * h
+    xdot = np.array([robot.J(q) @ qd for q, qd in zip(log["q"], log["qd"])])
+    xd_r = ref[:, N:2 * N] + lam1 * (log["x_d"] - log["x_est"]) + lami * ie
+    xd_0 = log["xd_est"] - lam2 * (log["x"] - log["x_est"])
+    return np.linalg.norm(np.hstack([xd_r - xdot, xdot - xd_0]), axis=1)
+
+
+def decrease_annulus(fractions) -> tuple[int, int, int]:
+    """The longest run of consecutive shells on which every state decreases.
+
+    Parameters
+    ----------
+    fractions : per shell (increasing radius), the fraction of sampled
+        states with dV/dt < 0.
+
+    Returns
+    -------
+    (length, first, last): shell count and indices of the run (the first
+    such run on ties); (0, -1, -1) if no shell decreases everywhere.
+    """
+    best, start = (0, -1, -1), None
+    for i, o in enumerate(np.r_[np.asarray(fractions) == 1.0, False]):
+        if o and start is None:
+            start = i
+        elif not o and start is not None:
+            if i - start > best[0]:
+                best = (i - start, start, i - 1)
+            start = None
+    return best
+
+
+DEFAULT_RADII = np.geomspace(1e-3, 1e3, 25)  # (m/s, rad/s) mixed, 4 shells per decade
+
+
+def lyapunov_empirical(robot, cfg: dict, radii=DEFAULT_RADII, samples_per_shell: int = 40, seed: int = 0,
+                       ideal: Ideal | None = None, run_seconds: float | None = None, tune=None,
+                       y_run: np.ndarray | None = None) -> dict:
+    r"""The decrease annulus of V (61), measured with the exact dV/dt.
+
+    On each shell ||y|| = r of ``radii``, ``samples_per_shell`` states
+    (:func:`sample_states`, directions and the r_1 / r_2 split random,
+    weight errors from the zero start to learned) and dV/dt
+    (:func:`lyapunov_rate`, ideal weights of :func:`fit_ideal`). The
+    annulus is the longest run of consecutive shells on which every
+    sampled state decreases: r_in its first shell (the shell before it, if
+    any, has a growing state: ``r_in_lower``), r_out its last;
+    ``grows_far`` says whether some shell beyond r_out has a growing state
+    again (the cubic Coriolis term of (64)).
+
+    The paper run's ||y|| comes from a simulation (:func:`run_y_norms`,
+    ``run_seconds`` default: the config's ramp and periods) unless
+    ``y_run`` is given. The check passes when the annulus is non-empty
+    (r_in < r_out) and the run's largest ||y|| lies below r_out: V then
+    decreases on every shell between the run's states and r_out, outside
+    r_in.
+
+    Parameters
+    ----------
+    radii : shell radii [(m/s, rad/s) mixed], increasing.
+    tune : tuning rates of the closed loop (default the config's; V always
+        uses the config's), to evaluate a broken tuning law against V.
+
+    Returns
+    -------
+    Result ``lyapunov_empirical``: ``value`` r_in, ``bound`` r_out. Extras:
+    ``r_in``, ``r_in_lower``, ``r_out``, ``grows_far``, ``samples_per_shell``,
+    ``seed``, ``radii``, ``decreasing`` (fraction per shell), ``vdot_max``
+    (largest dV/dt per shell), ``dominant_term`` (per shell, how often each
+    term of :func:`rate_terms` is the largest at a growing state; with the
+    loop's ``tune`` differing from V's, the terms are V's split only),
+    ``y_run`` (max, 99th percentile, median).
+    """
+    radii = np.asarray(radii, float)
+    if samples_per_shell < 1 or radii.size < 2 or np.any(np.diff(radii) <= 0):
+        raise VerifyError("need samples_per_shell >= 1 and at least two increasing radii")
+    rng = np.random.default_rng(seed)
+    ideal = fit_ideal(robot, cfg, seed=seed) if ideal is None else ideal
+    g = config_gains(cfg)
+    lt = g.tune if tune is None else np.asarray(tune, float)
+    pd = path(robot, cfg)
+    frac, vmax, dominant = [], [], []
+    for r in radii:
+        states = sample_states(robot, cfg, ideal, samples_per_shell, rng, np.full(samples_per_shell, r), pd)
+        vd = np.array([lyapunov_rate(robot, s, ideal.w, g.nn, g.tune, g.nn, lt) for s in states])
+        frac.append(float(np.mean(vd < 0)))
+        vmax.append(float(vd.max()))
+        count = {k: 0 for k in TERMS}  # the largest term of (62) + (67) at each growing state
+        for s in (s for s, v in zip(states, vd) if v >= 0):
+            t = rate_terms(robot, s, ideal.w, g.nn, g.tune)
+            count[max(TERMS, key=t.get)] += 1
+        dominant.append(count)
+    n_run, i0, i1 = decrease_annulus(frac)
+    ok = np.array(frac) == 1.0
+    y = run_y_norms(robot, cfg, run_seconds) if y_run is None else np.asarray(y_run, float)
+    y_stats = {"max": float(y.max()), "p99": float(np.percentile(y, 99)), "median": float(np.median(y))}
+    nan = float("nan")
+    r_in = float(radii[i0]) if n_run else nan
+    r_out = float(radii[i1]) if n_run else nan
+    passed = n_run >= 2 and y_stats["max"] < r_out
+    grows_far = bool(n_run and np.any(~ok[i1 + 1:]))
+    detail = (f"{samples_per_shell} states on each of {radii.size} shells {radii[0]:.3g}..{radii[-1]:.3g}: "
+              + (f"every state decreases for r_in = {r_in:.4g} <= ||y|| <= r_out = {r_out:.4g}"
+                 + (" (a single shell: no annulus)" if n_run == 1 else "")
+                 + ("; V grows again beyond r_out" if grows_far else "") if n_run else "no shell decreases")
+              + f"; the run's ||y|| <= {y_stats['max']:.4g} (median {y_stats['median']:.3g})")
+    return result("lyapunov_empirical", passed, r_in, r_out, detail, r_in=r_in,
+                  r_in_lower=float(radii[i0 - 1]) if n_run and i0 > 0 else 0.0, r_out=r_out,
+                  grows_far=grows_far, samples_per_shell=samples_per_shell, seed=seed, radii=radii,
+                  decreasing=frac, vdot_max=vmax, dominant_term=dominant, y_run=y_stats, epsilon=ideal.epsilon)

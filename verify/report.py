@@ -11,25 +11,46 @@ r"""Run every verification on one generated robot; table, JSON and CLI.
    search for the largest identity residuals (:mod:`nnosc.verify.worst_case`).
 4. For the PUMA 560: the sympy Euler-Lagrange oracle for M, C, g.
 5. ``observer_poles`` of (30)-(32) for the given (or default) gains.
+6. For the PUMA (or any robot given a config): ``gain_condition_51``,
+   ``lyapunov_theorem1`` (the certificate of Theorem 1: b_y (74) against
+   y_max of (72); its absence is expected-to-fail unless a certificate is
+   required) and ``lyapunov_empirical`` (the decrease annulus of V (61)
+   measured on shells of ||y|| with the exact dV/dt), then
+   ``lyapunov_certifying_gains`` (:mod:`nnosc.verify.certify`: the smallest
+   gains with a certificate whose b_y covers the run's ||y||, and whether
+   they are realizable at the control rate) and ``lyapunov_length_scale``
+   (the conditions against a length scale for the rotational coordinates);
+   design figures, never counted as failures.
 
-Every result carries ``seconds``, its wall time.
+Every result carries ``seconds``, its wall time, and ``status``: "passed",
+"failed", "expected-to-fail" (a documented violation, with its ``reason``)
+or "unexpectedly-passed". A run fails (exit status 1) when a check that
+must hold fails: Properties 1, 2, 4, 6, 7 with J_a, the worst-case searches,
+the sympy oracle, the observer poles, (51) and the measured decrease.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import time
 from pathlib import Path
 
 import numpy as np
 
-from nnosc.verify import VerifyError, gains, lyapunov, oracle, sampling, worst_case
+from nnosc.verify import VerifyError, certify, gains, lyapunov, oracle, sampling, worst_case
 from nnosc.verify import observer as obs
 from nnosc.verify import properties as props
 from nnosc.verify.results import failing, result
 
 DEFAULT_SAMPLES = 200
+DEFAULT_SHELL_SAMPLES = 100  # states per shell of lyapunov_empirical
+REASONS = {  # why an expected-to-fail check fails
+    "property7_basic": "the angular rows of the basic Jacobian are not gradients of coordinates, "
+                       "so Jdot(q, y) z != Jdot(q, z) y (NOTES section 3)",
+    "property7_basic_searched": "as property7_basic",
+}
 
 
 def _limits(robot, urdf):
@@ -60,7 +81,9 @@ def _is_puma(robot) -> bool:
 
 def run(robot="puma560", samples: int = DEFAULT_SAMPLES, optimize: bool = True, seed: int = 0,
         urdf=None, cond_max: float = sampling.COND_MAX, pitch_margin: float = sampling.PITCH_MARGIN,
-        observer_gains=None, oracle_samples: int = 50, starts: int = 3, config=None) -> list[dict]:
+        observer_gains=None, oracle_samples: int = 50, starts: int = 3, config=None,
+        require_certificate: bool = False, shell_samples: int = DEFAULT_SHELL_SAMPLES,
+        radii=None, run_seconds: float | None = None) -> list[dict]:
     """Run all checks on a generated robot.
 
     Parameters
@@ -77,8 +100,12 @@ def run(robot="puma560", samples: int = DEFAULT_SAMPLES, optimize: bool = True, 
     starts : IPOPT starts per worst-case search.
     config : experiment config (dict or TOML path) for the observer gains,
         the gain condition (51) and the Lyapunov check; default: the shipped
-        paper config (those two run for the PUMA, or for any robot given a
+        paper config (those run for the PUMA, or for any robot given a
         config).
+    require_certificate : count a missing Theorem 1 certificate as a failure.
+    shell_samples, radii : states per shell and the shell radii of
+        ``lyapunov_empirical`` (default :data:`nnosc.verify.lyapunov.DEFAULT_RADII`).
+    run_seconds : simulated seconds for the run's ||y|| (default: the config's run).
     """
     import nnosc
 
@@ -131,8 +158,29 @@ def run(robot="puma560", samples: int = DEFAULT_SAMPLES, optimize: bool = True, 
     if _is_puma(rob) or config is not None:
         p1 = next(r for r in results if r["name"].startswith("property1_Mx_pd"))
         _timed(results, gains.gain_condition_51, rob, cfg, p1.get("M_m"))
-        _timed(results, lyapunov.lyapunov_decrease, rob, cfg, samples=min(samples, 200), seed=seed)
+        ideal = lyapunov.fit_ideal(rob, cfg, seed=seed)
+        _timed(results, lyapunov.lyapunov_theorem1, rob, cfg, samples=min(samples, 200), seed=seed, ideal=ideal,
+               optimize=optimize, starts=starts, require_certificate=require_certificate)
+        th = results[-1]
+        emp = _timed(results, lyapunov.lyapunov_empirical, rob, cfg,
+                     radii=lyapunov.DEFAULT_RADII if radii is None else radii, samples_per_shell=shell_samples,
+                     seed=seed, ideal=ideal, run_seconds=run_seconds)
+        # the certificate should cover the states the paper run visits: b_y <= their largest ||y||
+        _timed(results, certify.lyapunov_certifying_gains, rob, cfg, th["constants"], emp["y_run"]["max"],
+               ideal=ideal, samples=min(samples, 200), seed=seed)
+        _timed(results, certify.lyapunov_length_scale, rob, cfg, ideal=ideal, samples=min(samples, 100), seed=seed)
+    for r in results:
+        annotate(r)
     return results
+
+
+def annotate(r: dict) -> dict:
+    """Add ``status`` (and ``reason`` for expected-to-fail checks) to a result, in place."""
+    r["status"] = {(True, False): "passed", (False, False): "failed", (False, True): "expected-to-fail",
+                   (True, True): "unexpectedly-passed"}[(bool(r["passed"]), bool(r["expected_to_fail"]))]
+    if r["expected_to_fail"] and not r.get("reason"):
+        r["reason"] = REASONS.get(r["name"], r["detail"])
+    return r
 
 
 def _status(r: dict) -> str:
@@ -154,24 +202,57 @@ def format_table(results: list[dict]) -> str:
     w = max(len(r["name"]) for r in results)
     lines = [f"{'check':<{w}}  {'status':<6} {'value':>11} {'bound':>9} {'s':>6}  detail"]
     for r in results:
+        why = f" [expected to fail: {r['reason']}]" if r.get("reason") and r["reason"] != r["detail"] else ""
         lines.append(f"{r['name']:<{w}}  {_status(r):<6} {_num(r['value']):>11} {_num(r['bound']):>9} "
-                     f"{r.get('seconds', 0.0):>6.2f}  {r['detail']}")
+                     f"{r.get('seconds', 0.0):>6.2f}  {r['detail']}{why}")
     bad = failing(results)
     lines.append(f"{len(results)} checks, {len(bad)} failed" + (": " + ", ".join(r["name"] for r in bad) if bad else ""))
     return "\n".join(lines)
 
 
+SUMMARY = {  # top-level keys of the JSON document: the Lyapunov figures
+    "lyapunov_theorem1": ("b_y", "b_y_p0", "y_max", "y_upper", "certified", "breaking_inequality", "status"),
+    "lyapunov_empirical": ("r_in", "r_in_lower", "r_out", "grows_far", "samples_per_shell", "seed", "y_run",
+                           "passed", "status"),
+    "lyapunov_certifying_gains": ("K_v", "I_D", "kappa", "I_D_h", "s_bandwidth_h", "realizable_at_control_rate",
+                                  "b_y", "y_upper", "r_max", "found", "recheck", "status"),
+    "lyapunov_length_scale": ("lengths", "gain_factor", "breaking", "best_L", "gain_factor_L1", "certified_L",
+                              "status"),
+}
+
+
 def to_json(results: list[dict]) -> str:
-    """One JSON object ``{"checks": [...]}``."""
-    return json.dumps({"checks": results}, indent=1)
+    """One JSON object: ``checks`` (every result), ``failed`` (names of the
+    checks that fail the run) and, when run, ``lyapunov_theorem1`` and
+    ``lyapunov_empirical`` with their figures (:data:`SUMMARY`)."""
+    doc = {"checks": results, "failed": [r["name"] for r in failing(results)]}
+    for r in results:
+        if r["name"] in SUMMARY:
+            doc[r["name"]] = {k: r.get(k) for k in SUMMARY[r["name"]]}
+    return json.dumps(_finite(doc), indent=1, allow_nan=False)
+
+
+def _finite(v):
+    """inf and nan -> None, so that the document is strict JSON (an infinite b_y: no ball exists)."""
+    if isinstance(v, float):
+        return v if math.isfinite(v) else None
+    if isinstance(v, dict):
+        return {k: _finite(x) for k, x in v.items()}
+    if isinstance(v, list):
+        return [_finite(x) for x in v]
+    return v
 
 
 def _cmd_verify(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
     results = run(args.robot, samples=args.samples, optimize=not args.no_optimize, seed=args.seed, urdf=args.urdf,
-                  config=args.config)
+                  config=args.config, require_certificate=args.require_certificate,
+                  shell_samples=args.shell_samples)
     if args.plots is not None:
-        results.append(_observer_plot(args))
+        results.append(annotate(_observer_plot(args)))
+        shells = _shell_plot(args, results)
+        if shells is not None:
+            results.append(annotate(shells))
     if args.json:
         print(to_json(results))
     else:
@@ -198,11 +279,43 @@ def _observer_plot(args) -> dict:
                   diff_rms=resp["diff_rms"], plot=str(path))
 
 
+def _shell_plot(args, results) -> dict | None:
+    """Largest sampled dV/dt per shell against ||y||, with b_y, y_max, r_in, r_out marked."""
+    by = {r["name"]: r for r in results}
+    if "lyapunov_empirical" not in by:
+        return None
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    emp, th = by["lyapunov_empirical"], by.get("lyapunov_theorem1", {})
+    path = args.plots / "lyapunov_shells.png"
+    r, v = np.asarray(emp["radii"]), np.asarray(emp["vdot_max"])
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.loglog(r[v > 0], v[v > 0], "o", color="C3", label="max dV/dt > 0 (V grows)")
+    ax.loglog(r[v <= 0], -v[v <= 0], "s", color="C0", label="-max dV/dt (every state decreases)")
+    for key, src, color, ls in (("r_in", emp, "C0", "--"), ("r_out", emp, "C0", ":"), ("b_y", th, "k", "--"),
+                                ("b_y_p0", th, "0.5", "--"), ("y_max", th, "k", ":")):
+        x = src.get(key)
+        if x is not None and np.isfinite(x) and x > 0:
+            ax.axvline(x, color=color, linestyle=ls, label=f"{key} = {x:.3g}")
+    ax.set_xlabel("||y|| = ||(r_1, r_2)|| [m/s, rad/s mixed]")
+    ax.set_ylabel("|dV/dt| on the shell")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return result("lyapunov_shells_plot", True, len(r), None, f"dV/dt against ||y||, {len(r)} shells; plot {path}",
+                  plot=str(path))
+
+
 def add_parser(subparsers) -> argparse.ArgumentParser:
     """Add the ``verify`` subcommand to an ``argparse`` subparsers object.
 
     Runs :func:`run` through ``args.run(args)``; exit status 1 when a check
-    that should hold fails (expected-to-fail checks only report).
+    that must hold fails (expected-to-fail checks only report; a missing
+    Theorem 1 certificate counts only with ``--require-certificate``), else 0.
     """
     p = subparsers.add_parser("verify", help="check the paper's properties on a generated robot")
     p.add_argument("--robot", default="puma560", help="shipped robot name or generated folder (default: puma560)")
@@ -211,7 +324,12 @@ def add_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--no-optimize", action="store_true", help="skip the IPOPT worst-case searches")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     p.add_argument("--config", type=Path, help="experiment config for the observer gains (default: shipped)")
-    p.add_argument("--plots", type=Path, help="also write the observer's frequency-response plot into this folder")
+    p.add_argument("--require-certificate", action="store_true",
+                   help="fail when Theorem 1 gives no certificate (b_y >= y_max) for the config's gains")
+    p.add_argument("--shell-samples", type=int, default=DEFAULT_SHELL_SAMPLES,
+                   help=f"states per shell of ||y|| for the measured decrease (default {DEFAULT_SHELL_SAMPLES})")
+    p.add_argument("--plots", type=Path,
+                   help="also write the observer's frequency response and dV/dt against ||y|| into this folder")
     p.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     p.set_defaults(run=_cmd_verify)
     return p

@@ -88,6 +88,7 @@ typedef struct {
   casadi_real xhat_dot[6];                   /* velocity estimate xhat' (28) of the last step [m/s, rad/s] */
   casadi_real s[6];                          /* s = r1 + r2 (23) of the last step [m/s, rad/s] */
   casadi_real tau[6];                        /* torque of the last step, clipped [N m] */
+  casadi_real w_bound;                       /* upper bound on |w| (the finiteness check's) */
   casadi_real w_buf[2480];                   /* weight estimates at cur * NN_NW (see _nn_weights); the other half is work */
   casadi_real front[96];                     /* work: outputs of nn_signals */
   casadi_real z_q[7];                        /* work: input (1, q_m) of the M_x and g_x networks */
@@ -152,6 +153,8 @@ int puma560_nn_reset(puma560_nn_ctx *ctx, const casadi_real *q_m0);
 int puma560_nn_step(puma560_nn_ctx *ctx, const casadi_real *q_m, const casadi_real *ref, casadi_real *tau);
 /* The current weight estimates, PUMA560_NN_NW values (layout in manifest.json). */
 const casadi_real *puma560_nn_weights(const puma560_nn_ctx *ctx);
+/* Replace them (warm start); EINPUT if any is not finite. */
+int puma560_nn_set_weights(puma560_nn_ctx *ctx, const casadi_real *w);
 
 int puma560_id_init(puma560_id_ctx *ctx, const puma560_id_params *params, const casadi_real *q_m0);
 int puma560_id_reset(puma560_id_ctx *ctx, const casadi_real *q_m0);

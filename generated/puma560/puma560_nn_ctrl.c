@@ -10,12 +10,19 @@
  */
 #include "puma560_ctrl.h"
 
-#include <string.h>
+#include <float.h>
 #include <math.h>
+#include <string.h>
 
 #define NQ PUMA560_NQ
 #define NW PUMA560_NN_NW
 #define NOBS PUMA560_NN_NOBS
+/* A sixteenth of the largest finite casadi_real. */
+#if NNOSC_CAT(NNOSC_REAL_IS_, casadi_real)
+#define NN_W_LIMIT (FLT_MAX / 16)
+#else
+#define NN_W_LIMIT (DBL_MAX / 16)
+#endif
 
 #define NN_ACT(u, s, ds) do { (s) = 1 / (1 + NNOSC_M(exp)(-(u))); (ds) = (s) * (1 - (s)); } while (0)
 
@@ -26,179 +33,211 @@
  *   Wn  = W + h (sigma g^T - kappa W) diag(F)           (52) (54) (56) (58)
  *   Vn  = V + h G (z (sigma' o W g)^T - kappa V)        (53) (55) (57) (59)
  * g is the gradient of s^T y with respect to y; output j takes the rate of
- * its row, F[j % NQ]. hid, dhid, wg: scratch of k values each. Returns the
- * sum of the new weights: finite only if every one is (a sum that overflows
- * counts as non-finite too), checked for the price of one addition each. */
+ * its row, F[j % NQ]. hid, dhid, wg: scratch of k values each.
+ *
+ * Finite weights without a pass over them: B bounds |w| before the step
+ * (ctx->w_bound); each function returns a bound on its new weights from
+ * per-column factors (NaN if any factor is). While the bound stays below
+ * NN_W_LIMIT, every new weight is finite; past it (or NaN) the step checks
+ * every weight and restarts the bound at their largest magnitude. */
 /* M_x network (35): inputs 7, hidden 10, outputs 36. */
 static casadi_real nn_net_M(const casadi_real *restrict z, const casadi_real *restrict W,
                      const casadi_real *restrict V, const casadi_real *restrict g,
                      const casadi_real *restrict F, casadi_real G, casadi_real kappa, casadi_real h,
-                     casadi_real *restrict y, casadi_real *restrict Wn, casadi_real *restrict Vn,
-                     casadi_real *restrict hid, casadi_real *restrict dhid, casadi_real *restrict wg) {
+                     casadi_real B, casadi_real *restrict y, casadi_real *restrict Wn,
+                     casadi_real *restrict Vn, casadi_real *restrict hid, casadi_real *restrict dhid,
+                     casadi_real *restrict wg) {
   int a, i, j;
-  casadi_real sum = 0, hf[NQ], cf[NQ];
+  casadi_real hf[NQ], cf[NQ], cmax = 0, hsum = 0, zsum = 0, dsum = 0, dvsum = 0, cv, bw, bv;
   for (i = 0; i < 10; ++i) {
     casadi_real u = 0;
     for (a = 0; a < 7; ++a) u += V[a + 7 * i] * z[a];
     NN_ACT(u, hid[i], dhid[i]);
+    hsum += NNOSC_M(fabs)(hid[i]);
     wg[i] = 0;
   }
+  for (a = 0; a < 7; ++a) zsum += NNOSC_M(fabs)(z[a]);
   for (j = 0; j < NQ; ++j) {
     hf[j] = h * F[j];
     cf[j] = 1 - hf[j] * kappa;
+    if (NNOSC_M(fabs)(cf[j]) > cmax) cmax = NNOSC_M(fabs)(cf[j]);
   }
   for (j = 0; j < 36; ++j) {
     const casadi_real *restrict Wj = W + 10 * j;
     casadi_real *restrict Wnj = Wn + 10 * j;
     /* W + h F_j (sigma g_j - kappa W) = c W + d sigma: 3 operations per weight */
-    casadi_real yj = 0, sj = 0, gj = g[j], c = cf[j % NQ], d = hf[j % NQ] * gj;
+    casadi_real yj = 0, gj = g[j], c = cf[j % NQ], d = hf[j % NQ] * gj;
     for (i = 0; i < 10; ++i) {
       yj += Wj[i] * hid[i];
       wg[i] += Wj[i] * gj;
       Wnj[i] = c * Wj[i] + d * hid[i];
-      sj += Wnj[i];
     }
     y[j] = yj;
-    sum += sj; /* short chains: a per-column sum, then one per network */
+    dsum += NNOSC_M(fabs)(d);
   }
+  cv = 1 - h * G * kappa;
   for (i = 0; i < 10; ++i) {
-    casadi_real c = 1 - h * G * kappa, d = h * G * dhid[i] * wg[i], si = 0;
-    for (a = 0; a < 7; ++a) {
-      Vn[a + 7 * i] = c * V[a + 7 * i] + d * z[a];
-      si += Vn[a + 7 * i];
-    }
-    sum += si;
+    casadi_real d = h * G * dhid[i] * wg[i];
+    for (a = 0; a < 7; ++a) Vn[a + 7 * i] = cv * V[a + 7 * i] + d * z[a];
+    dvsum += NNOSC_M(fabs)(d);
   }
-  return sum;
+  /* |Wn| <= |c| |W| + |d| |sigma| and |Vn| <= |cv| |V| + |d| |z|, with |W|, |V| <= B:
+   * sums stand in for maxima (larger, and a NaN anywhere makes them NaN). */
+  bw = cmax * B + dsum * hsum;
+  bv = NNOSC_M(fabs)(cv) * B + dvsum * zsum;
+  return (bw > bv || bw != bw) ? bw : bv;
 }
 
 /* B_x network (36): inputs 13, hidden 10, outputs 36. */
 static casadi_real nn_net_B(const casadi_real *restrict z, const casadi_real *restrict W,
                      const casadi_real *restrict V, const casadi_real *restrict g,
                      const casadi_real *restrict F, casadi_real G, casadi_real kappa, casadi_real h,
-                     casadi_real *restrict y, casadi_real *restrict Wn, casadi_real *restrict Vn,
-                     casadi_real *restrict hid, casadi_real *restrict dhid, casadi_real *restrict wg) {
+                     casadi_real B, casadi_real *restrict y, casadi_real *restrict Wn,
+                     casadi_real *restrict Vn, casadi_real *restrict hid, casadi_real *restrict dhid,
+                     casadi_real *restrict wg) {
   int a, i, j;
-  casadi_real sum = 0, hf[NQ], cf[NQ];
+  casadi_real hf[NQ], cf[NQ], cmax = 0, hsum = 0, zsum = 0, dsum = 0, dvsum = 0, cv, bw, bv;
   for (i = 0; i < 10; ++i) {
     casadi_real u = 0;
     for (a = 0; a < 13; ++a) u += V[a + 13 * i] * z[a];
     NN_ACT(u, hid[i], dhid[i]);
+    hsum += NNOSC_M(fabs)(hid[i]);
     wg[i] = 0;
   }
+  for (a = 0; a < 13; ++a) zsum += NNOSC_M(fabs)(z[a]);
   for (j = 0; j < NQ; ++j) {
     hf[j] = h * F[j];
     cf[j] = 1 - hf[j] * kappa;
+    if (NNOSC_M(fabs)(cf[j]) > cmax) cmax = NNOSC_M(fabs)(cf[j]);
   }
   for (j = 0; j < 36; ++j) {
     const casadi_real *restrict Wj = W + 10 * j;
     casadi_real *restrict Wnj = Wn + 10 * j;
     /* W + h F_j (sigma g_j - kappa W) = c W + d sigma: 3 operations per weight */
-    casadi_real yj = 0, sj = 0, gj = g[j], c = cf[j % NQ], d = hf[j % NQ] * gj;
+    casadi_real yj = 0, gj = g[j], c = cf[j % NQ], d = hf[j % NQ] * gj;
     for (i = 0; i < 10; ++i) {
       yj += Wj[i] * hid[i];
       wg[i] += Wj[i] * gj;
       Wnj[i] = c * Wj[i] + d * hid[i];
-      sj += Wnj[i];
     }
     y[j] = yj;
-    sum += sj; /* short chains: a per-column sum, then one per network */
+    dsum += NNOSC_M(fabs)(d);
   }
+  cv = 1 - h * G * kappa;
   for (i = 0; i < 10; ++i) {
-    casadi_real c = 1 - h * G * kappa, d = h * G * dhid[i] * wg[i], si = 0;
-    for (a = 0; a < 13; ++a) {
-      Vn[a + 13 * i] = c * V[a + 13 * i] + d * z[a];
-      si += Vn[a + 13 * i];
-    }
-    sum += si;
+    casadi_real d = h * G * dhid[i] * wg[i];
+    for (a = 0; a < 13; ++a) Vn[a + 13 * i] = cv * V[a + 13 * i] + d * z[a];
+    dvsum += NNOSC_M(fabs)(d);
   }
-  return sum;
+  /* |Wn| <= |c| |W| + |d| |sigma| and |Vn| <= |cv| |V| + |d| |z|, with |W|, |V| <= B:
+   * sums stand in for maxima (larger, and a NaN anywhere makes them NaN). */
+  bw = cmax * B + dsum * hsum;
+  bv = NNOSC_M(fabs)(cv) * B + dvsum * zsum;
+  return (bw > bv || bw != bw) ? bw : bv;
 }
 
 /* g_x network (35): inputs 7, hidden 10, outputs 6. */
 static casadi_real nn_net_g(const casadi_real *restrict z, const casadi_real *restrict W,
                      const casadi_real *restrict V, const casadi_real *restrict g,
                      const casadi_real *restrict F, casadi_real G, casadi_real kappa, casadi_real h,
-                     casadi_real *restrict y, casadi_real *restrict Wn, casadi_real *restrict Vn,
-                     casadi_real *restrict hid, casadi_real *restrict dhid, casadi_real *restrict wg) {
+                     casadi_real B, casadi_real *restrict y, casadi_real *restrict Wn,
+                     casadi_real *restrict Vn, casadi_real *restrict hid, casadi_real *restrict dhid,
+                     casadi_real *restrict wg) {
   int a, i, j;
-  casadi_real sum = 0, hf[NQ], cf[NQ];
+  casadi_real hf[NQ], cf[NQ], cmax = 0, hsum = 0, zsum = 0, dsum = 0, dvsum = 0, cv, bw, bv;
   for (i = 0; i < 10; ++i) {
     casadi_real u = 0;
     for (a = 0; a < 7; ++a) u += V[a + 7 * i] * z[a];
     NN_ACT(u, hid[i], dhid[i]);
+    hsum += NNOSC_M(fabs)(hid[i]);
     wg[i] = 0;
   }
+  for (a = 0; a < 7; ++a) zsum += NNOSC_M(fabs)(z[a]);
   for (j = 0; j < NQ; ++j) {
     hf[j] = h * F[j];
     cf[j] = 1 - hf[j] * kappa;
+    if (NNOSC_M(fabs)(cf[j]) > cmax) cmax = NNOSC_M(fabs)(cf[j]);
   }
   for (j = 0; j < 6; ++j) {
     const casadi_real *restrict Wj = W + 10 * j;
     casadi_real *restrict Wnj = Wn + 10 * j;
     /* W + h F_j (sigma g_j - kappa W) = c W + d sigma: 3 operations per weight */
-    casadi_real yj = 0, sj = 0, gj = g[j], c = cf[j % NQ], d = hf[j % NQ] * gj;
+    casadi_real yj = 0, gj = g[j], c = cf[j % NQ], d = hf[j % NQ] * gj;
     for (i = 0; i < 10; ++i) {
       yj += Wj[i] * hid[i];
       wg[i] += Wj[i] * gj;
       Wnj[i] = c * Wj[i] + d * hid[i];
-      sj += Wnj[i];
     }
     y[j] = yj;
-    sum += sj; /* short chains: a per-column sum, then one per network */
+    dsum += NNOSC_M(fabs)(d);
   }
+  cv = 1 - h * G * kappa;
   for (i = 0; i < 10; ++i) {
-    casadi_real c = 1 - h * G * kappa, d = h * G * dhid[i] * wg[i], si = 0;
-    for (a = 0; a < 7; ++a) {
-      Vn[a + 7 * i] = c * V[a + 7 * i] + d * z[a];
-      si += Vn[a + 7 * i];
-    }
-    sum += si;
+    casadi_real d = h * G * dhid[i] * wg[i];
+    for (a = 0; a < 7; ++a) Vn[a + 7 * i] = cv * V[a + 7 * i] + d * z[a];
+    dvsum += NNOSC_M(fabs)(d);
   }
-  return sum;
+  /* |Wn| <= |c| |W| + |d| |sigma| and |Vn| <= |cv| |V| + |d| |z|, with |W|, |V| <= B:
+   * sums stand in for maxima (larger, and a NaN anywhere makes them NaN). */
+  bw = cmax * B + dsum * hsum;
+  bv = NNOSC_M(fabs)(cv) * B + dvsum * zsum;
+  return (bw > bv || bw != bw) ? bw : bv;
 }
 
 /* f_x network (36): inputs 13, hidden 10, outputs 6. */
 static casadi_real nn_net_f(const casadi_real *restrict z, const casadi_real *restrict W,
                      const casadi_real *restrict V, const casadi_real *restrict g,
                      const casadi_real *restrict F, casadi_real G, casadi_real kappa, casadi_real h,
-                     casadi_real *restrict y, casadi_real *restrict Wn, casadi_real *restrict Vn,
-                     casadi_real *restrict hid, casadi_real *restrict dhid, casadi_real *restrict wg) {
+                     casadi_real B, casadi_real *restrict y, casadi_real *restrict Wn,
+                     casadi_real *restrict Vn, casadi_real *restrict hid, casadi_real *restrict dhid,
+                     casadi_real *restrict wg) {
   int a, i, j;
-  casadi_real sum = 0, hf[NQ], cf[NQ];
+  casadi_real hf[NQ], cf[NQ], cmax = 0, hsum = 0, zsum = 0, dsum = 0, dvsum = 0, cv, bw, bv;
   for (i = 0; i < 10; ++i) {
     casadi_real u = 0;
     for (a = 0; a < 13; ++a) u += V[a + 13 * i] * z[a];
     NN_ACT(u, hid[i], dhid[i]);
+    hsum += NNOSC_M(fabs)(hid[i]);
     wg[i] = 0;
   }
+  for (a = 0; a < 13; ++a) zsum += NNOSC_M(fabs)(z[a]);
   for (j = 0; j < NQ; ++j) {
     hf[j] = h * F[j];
     cf[j] = 1 - hf[j] * kappa;
+    if (NNOSC_M(fabs)(cf[j]) > cmax) cmax = NNOSC_M(fabs)(cf[j]);
   }
   for (j = 0; j < 6; ++j) {
     const casadi_real *restrict Wj = W + 10 * j;
     casadi_real *restrict Wnj = Wn + 10 * j;
     /* W + h F_j (sigma g_j - kappa W) = c W + d sigma: 3 operations per weight */
-    casadi_real yj = 0, sj = 0, gj = g[j], c = cf[j % NQ], d = hf[j % NQ] * gj;
+    casadi_real yj = 0, gj = g[j], c = cf[j % NQ], d = hf[j % NQ] * gj;
     for (i = 0; i < 10; ++i) {
       yj += Wj[i] * hid[i];
       wg[i] += Wj[i] * gj;
       Wnj[i] = c * Wj[i] + d * hid[i];
-      sj += Wnj[i];
     }
     y[j] = yj;
-    sum += sj; /* short chains: a per-column sum, then one per network */
+    dsum += NNOSC_M(fabs)(d);
   }
+  cv = 1 - h * G * kappa;
   for (i = 0; i < 10; ++i) {
-    casadi_real c = 1 - h * G * kappa, d = h * G * dhid[i] * wg[i], si = 0;
-    for (a = 0; a < 13; ++a) {
-      Vn[a + 13 * i] = c * V[a + 13 * i] + d * z[a];
-      si += Vn[a + 13 * i];
-    }
-    sum += si;
+    casadi_real d = h * G * dhid[i] * wg[i];
+    for (a = 0; a < 13; ++a) Vn[a + 13 * i] = cv * V[a + 13 * i] + d * z[a];
+    dvsum += NNOSC_M(fabs)(d);
   }
-  return sum;
+  /* |Wn| <= |c| |W| + |d| |sigma| and |Vn| <= |cv| |V| + |d| |z|, with |W|, |V| <= B:
+   * sums stand in for maxima (larger, and a NaN anywhere makes them NaN). */
+  bw = cmax * B + dsum * hsum;
+  bv = NNOSC_M(fabs)(cv) * B + dvsum * zsum;
+  return (bw > bv || bw != bw) ? bw : bv;
+}
+
+static casadi_real max_abs(const casadi_real *v, int n) {
+  casadi_real m = 0;
+  int i;
+  for (i = 0; i < n; ++i)
+    if (NNOSC_M(fabs)(v[i]) > m) m = NNOSC_M(fabs)(v[i]);
+  return m;
 }
 
 static int nn_params_ok(const puma560_nn_params *p) {
@@ -230,6 +269,7 @@ int puma560_nn_reset(puma560_nn_ctx *ctx, const casadi_real *q_m0) {
   puma560_ctrl_zero(ctx->tau, NQ);
   memcpy(ctx->w_buf, ctx->params->w0, sizeof ctx->params->w0);
   ctx->cur = 0;
+  ctx->w_bound = max_abs(ctx->w_buf, NW);
   ctx->saturated = 0;
   ctx->k = 0;
   return PUMA560_OK;
@@ -239,13 +279,21 @@ const casadi_real *puma560_nn_weights(const puma560_nn_ctx *ctx) {
   return ctx->w_buf + ctx->cur * NW;
 }
 
+int puma560_nn_set_weights(puma560_nn_ctx *ctx, const casadi_real *w) {
+  if (!ctx || !ctx->params || !w) return PUMA560_EBADARG;
+  if (!puma560_ctrl_finite(w, NW)) return PUMA560_EINPUT;
+  memcpy(ctx->w_buf + ctx->cur * NW, w, NW * sizeof *w);
+  ctx->w_bound = max_abs(w, NW);
+  return PUMA560_OK;
+}
+
 int puma560_nn_step(puma560_nn_ctx *ctx, const casadi_real *q_m, const casadi_real *ref, casadi_real *tau) {
   const puma560_nn_params *p;
   casadi_real *fr, *x, *J, *xhat_dot, *xd_r, *xdd_r, *xd_0, *s, *qhat_dot, *obs_next;
   casadi_real *zq = ctx->z_q, *zb = ctx->z_b, *zf = ctx->z_f, *gM = ctx->grad, *gB = gM + NQ * NQ;
   casadi_real *yM = ctx->y, *yB = yM + NQ * NQ, *yg = yB + NQ * NQ, *yf = yg + NQ;
   const casadi_real *w, *tune, *kv;
-  casadi_real *wn, F[NQ], tc[NQ], h, kappa, wsum;
+  casadi_real *wn, F[NQ], tc[NQ], h, kappa, b, bound = 0;
   int i, j;
 
   if (!tau) return PUMA560_EBADARG;
@@ -282,10 +330,18 @@ int puma560_nn_step(puma560_nn_ctx *ctx, const casadi_real *q_m, const casadi_re
     }
   w = ctx->w_buf + ctx->cur * NW;
   wn = ctx->w_buf + (1 - ctx->cur) * NW;
-  wsum = nn_net_M(zq, w + 0, w + 360, gM, tune + 0, tune[24], kappa, h, yM, wn + 0, wn + 360, ctx->hid, ctx->dhid, ctx->wg);
-  wsum += nn_net_B(zb, w + 430, w + 790, gB, tune + 6, tune[25], kappa, h, yB, wn + 430, wn + 790, ctx->hid, ctx->dhid, ctx->wg);
-  wsum += nn_net_g(zq, w + 920, w + 980, s, tune + 12, tune[26], kappa, h, yg, wn + 920, wn + 980, ctx->hid, ctx->dhid, ctx->wg);
-  wsum += nn_net_f(zf, w + 1050, w + 1110, s, tune + 18, tune[27], kappa, h, yf, wn + 1050, wn + 1110, ctx->hid, ctx->dhid, ctx->wg);
+  b = nn_net_M(zq, w + 0, w + 360, gM, tune + 0, tune[24], kappa, h, ctx->w_bound,
+                  yM, wn + 0, wn + 360, ctx->hid, ctx->dhid, ctx->wg);
+  bound = (b > bound || b != b) ? b : bound;
+  b = nn_net_B(zb, w + 430, w + 790, gB, tune + 6, tune[25], kappa, h, ctx->w_bound,
+                  yB, wn + 430, wn + 790, ctx->hid, ctx->dhid, ctx->wg);
+  bound = (b > bound || b != b) ? b : bound;
+  b = nn_net_g(zq, w + 920, w + 980, s, tune + 12, tune[26], kappa, h, ctx->w_bound,
+                  yg, wn + 920, wn + 980, ctx->hid, ctx->dhid, ctx->wg);
+  bound = (b > bound || b != b) ? b : bound;
+  b = nn_net_f(zf, w + 1050, w + 1110, s, tune + 18, tune[27], kappa, h, ctx->w_bound,
+                  yf, wn + 1050, wn + 1110, ctx->hid, ctx->dhid, ctx->wg);
+  bound = (b > bound || b != b) ? b : bound;
   /* (17) F = K_v s + M_x^ xdd_r + B_x^ xd_r + g_x^ + f_x^ ;  tau = J_a^T F */
   for (i = 0; i < NQ; ++i) {
     casadi_real mx = 0, bx = 0;
@@ -300,8 +356,11 @@ int puma560_nn_step(puma560_nn_ctx *ctx, const casadi_real *q_m, const casadi_re
     for (i = 0; i < NQ; ++i) acc += J[i + NQ * j] * F[i];
     tc[j] = acc;
   }
-  if (!puma560_ctrl_finite(&wsum, 1) || !puma560_ctrl_finite(tc, NQ) || !puma560_ctrl_finite(obs_next, NOBS))
-    return PUMA560_ENONFINITE;
+  if (!(bound <= NN_W_LIMIT)) { /* NaN too */
+    if (!puma560_ctrl_finite(wn, NW)) return PUMA560_ENONFINITE;
+    bound = max_abs(wn, NW);
+  }
+  if (!puma560_ctrl_finite(tc, NQ) || !puma560_ctrl_finite(obs_next, NOBS)) return PUMA560_ENONFINITE;
 
   /* Commit. */
   ctx->saturated = puma560_ctrl_clip(tc, p->tau_max, tau);
@@ -311,6 +370,7 @@ int puma560_nn_step(puma560_nn_ctx *ctx, const casadi_real *q_m, const casadi_re
   memcpy(ctx->s, s, NQ * sizeof *x);
   memcpy(ctx->tau, tau, NQ * sizeof *x);
   ctx->cur = 1 - ctx->cur;
+  ctx->w_bound = bound;
   ctx->k += 1;
   return PUMA560_OK;
 }
