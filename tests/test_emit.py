@@ -82,7 +82,7 @@ def test_c_sources_use_only_libc_and_libm():
     for src in _shipped().glob("*.c"):
         includes = {ln.split()[1] for ln in src.read_text().splitlines() if ln.startswith("#include")}
         local = {'"puma560.h"', '"puma560_ctrl.h"'}
-        assert includes <= {"<math.h>", "<string.h>", "<stdlib.h>"} | local, (src.name, includes)
+        assert includes <= {"<math.h>", "<float.h>", "<string.h>", "<stdlib.h>"} | local, (src.name, includes)
         assert "malloc" not in src.read_text()
 
 
