@@ -68,27 +68,54 @@ def _cmd_generate(args: argparse.Namespace) -> int:
 
 def _load_experiment(args):
     import nnosc
+
+    cfg = _config(args)
+    return nnosc.load(args.robot or cfg["robot"]["name"]), cfg
+
+
+def _config(args) -> dict:
+    """The validated config of a command: file, --set overrides, --periods."""
     from nnosc.runtime import config
 
     overrides = config.parse_set(args.set or [])
-    if getattr(args, "periods", None) is not None:
-        overrides.setdefault("trajectory", {})["periods"] = args.periods
-    cfg = config.load(args.config, overrides)
-    return nnosc.load(args.robot or cfg["robot"]["name"]), cfg
+    periods = getattr(args, "periods", None)
+    if periods is not None:
+        if periods < 1:
+            raise NnoscError(f"--periods must be a positive integer: {periods}")
+        overrides.setdefault("trajectory", {})["periods"] = periods
+    return config.load(args.config, overrides)
+
+
+def _check_log_path(path: Path) -> None:
+    """Fail before simulating if the log cannot be written at ``path``."""
+    from nnosc.runtime import paper
+
+    if path.is_dir():
+        raise NnoscError(f"--log {path} is a folder; give a file name")
+    paper.check_out(path.parent, what=f"the log {path}")
 
 
 def _cmd_simulate(args: argparse.Namespace) -> int:
     import json
 
-    from nnosc.runtime import experiment
+    import nnosc
+    from nnosc.runtime import config, experiment
     from nnosc.runtime.sim import SimulationError
 
-    robot, cfg = _load_experiment(args)
+    cfg = _config(args)
+    if args.duration is not None:
+        config.check_run(cfg, args.duration, what=f"--duration {args.duration:g}")
+    if args.log:
+        _check_log_path(args.log)
+    robot = nnosc.load(args.robot or cfg["robot"]["name"])
     try:
         log, facts = experiment.run(robot, cfg, args.controller, seconds=args.duration)
     except SimulationError as exc:
         path = args.log or Path(f"nnosc-failed-{args.controller}.npz")
-        _save_log(path, exc.log or {})
+        try:
+            path = _save_log(path, exc.log or {})
+        except NnoscError as save:
+            raise NnoscError(f"{exc} ({save})") from None
         raise NnoscError(f"{exc} (log up to then in {path})") from None
     m = experiment.metrics(log, cfg, args.controller)
     m["path"] = facts
@@ -104,24 +131,47 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     return 0
 
 
-def _save_log(path: Path, log: dict) -> None:
+def _save_log(path: Path, log: dict) -> Path:
+    """Write a log as NPZ (``.npz`` appended if missing, as numpy does), whole or not at all."""
+    import os
+    import tempfile
+
     import numpy as np
 
-    path.parent.mkdir(parents=True, exist_ok=True)
-    np.savez_compressed(path, **{k: v for k, v in log.items() if isinstance(v, np.ndarray)})
+    path = Path(path)
+    if path.suffix != ".npz":
+        path = path.with_name(path.name + ".npz")
+    tmp = None
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+        with os.fdopen(fd, "wb") as f:
+            np.savez_compressed(f, **{k: v for k, v in log.items() if isinstance(v, np.ndarray)})
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except OSError as exc:
+        if tmp is not None:
+            Path(tmp).unlink(missing_ok=True)
+        raise NnoscError(f"cannot write the log {path}: {exc.strerror or exc}") from None
+    return path
 
 
 def _cmd_paper(args: argparse.Namespace) -> int:
-    from nnosc.runtime import paper
-
+    import nnosc
+    from nnosc.runtime import config, paper
     from nnosc.runtime.sim import SimulationError
 
-    robot, cfg = _load_experiment(args)
+    cfg = _config(args)
+    config.check_run(cfg, runs=len(paper.ORDER))
+    paper.check_out(args.out, what=f"into {args.out}")
+    robot = nnosc.load(args.robot or cfg["robot"]["name"])
     try:
         results = paper.run_all(robot, cfg, progress=not args.no_progress)
     except SimulationError as exc:
-        path = args.out / "failed.npz"
-        _save_log(path, exc.log or {})
+        try:
+            path = _save_log(args.out / "failed.npz", exc.log or {})
+        except NnoscError as save:
+            raise NnoscError(f"{exc} ({save})") from None
         raise NnoscError(f"{exc} (log up to then in {path})") from None
     print(paper.table(results))
     facts = results["nn"][2]

@@ -3,17 +3,39 @@
 from __future__ import annotations
 
 import json
+import os
+import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
+from nnosc.errors import NnoscError
 from nnosc.runtime import experiment
 from nnosc.runtime.robot import Robot
 from nnosc.runtime.sim import W_BLOCKS, SimulationError, Simulator
 
 LABELS = {"id": "Inverse dynamics", "pd": "PD + gravity", "nn": "NN with observer"}
 ORDER = ("id", "pd", "nn")
+
+
+def check_out(folder: Path, what: str | None = None) -> None:
+    """Fail at once, before any simulation, if ``folder`` cannot be created or
+    written: the nearest existing ancestor must be a folder that takes a
+    file (probed with a temporary file, removed again; nothing is created)."""
+    folder = Path(folder)
+    what = what or str(folder)
+    base = folder
+    while not base.exists() and base.parent != base:
+        base = base.parent
+    if not base.is_dir():
+        raise NnoscError(f"cannot write {what}: {base} is a file, not a folder")
+    try:
+        fd, probe = tempfile.mkstemp(prefix=".nnosc-probe-", dir=base)
+    except OSError as exc:
+        raise NnoscError(f"cannot write {what}: folder {base} does not take files ({exc.strerror})") from None
+    os.close(fd)
+    os.unlink(probe)
 
 
 def run_all(robot: Robot, cfg: dict, progress: bool = True) -> dict:

@@ -244,6 +244,13 @@ def _finite(v):
 
 
 def _cmd_verify(args: argparse.Namespace) -> int:
+    from nnosc.runtime import config as config_mod
+    from nnosc.runtime.paper import check_out
+
+    # Bad input fails before any check runs.
+    config_mod.load(args.config)
+    if args.plots is not None:
+        check_out(args.plots, f"the plots into {args.plots}")
     t0 = time.perf_counter()
     results = run(args.robot, samples=args.samples, optimize=not args.no_optimize, seed=args.seed, urdf=args.urdf,
                   config=args.config, require_certificate=args.require_certificate,
