@@ -251,8 +251,7 @@ def libraries(manifest: dict) -> dict[str, list[str]]:
         "pd": [f"{p}_pd_ctrl.c", f"{p}_pd_control.c"],
     }
     taken = {s for v in libs.values() for s in v}
-    terms = sorted({f["name"] for f in manifest["functions"] if "_jac_" not in f["name"]})
-    libs["model"] = [f"{t}.c" for t in terms if f"{t}.c" not in taken]
+    libs["model"] = sorted({f["source"] for f in manifest["functions"]} - taken)
     return libs
 
 

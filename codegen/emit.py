@@ -2,9 +2,9 @@
 
 Layout of ``<out>/<robot>/``:
 
-``<robot>_<term>.c``
-    CasADi-generated C for one term and, beside it, its Jacobian with respect
-    to each input, ``<robot>_<term>_jac_<input>``.
+``<robot>_<term>.c``, ``<robot>_<term>_jac_<input>.c``
+    CasADi-generated C for one term, and for its Jacobian with respect to
+    each input, one function per file.
 ``<robot>.h``
     The only header a caller needs: every function with its inputs, outputs,
     sizes, units and work-array sizes (also as macros, for static buffers).
@@ -176,12 +176,14 @@ def emit(robot: str, terms: list[Term], out_dir: str | Path, meta: dict, extras=
             for jf in jacobians(f, f.name(), term.jac):
                 in_name = jf.name().rsplit("_jac_", 1)[1]
                 fam.append((jf, f"Jacobian of {f.name()} w.r.t. {in_name}", _jac_units(term, in_name)))
-            cg = ca.CodeGenerator(f.name() + ".c", CG_OPTIONS)
-            for fn, _, _ in fam:
+            # One file per function: a caller compiles only what it uses, and
+            # the large Jacobians never slow the build of the functions.
+            infos = []
+            for fn, doc, units in fam:
+                cg = ca.CodeGenerator(fn.name() + ".c", CG_OPTIONS)
                 cg.add(fn)
-            src = cg.dump()
-            (stage / f"{f.name()}.c").write_text(_single_precision_safe(_void_unused(src)))
-            infos = [_info(fn, doc, units) for fn, doc, units in fam]
+                (stage / f"{fn.name()}.c").write_text(_single_precision_safe(_void_unused(cg.dump())))
+                infos.append({**_info(fn, doc, units), "source": f"{fn.name()}.c"})
             infos[0]["jacobians"] = jac_inputs
             functions += infos
         manifest = {"robot": robot, "prefix": prefix, **meta, "functions": functions}

@@ -22,6 +22,10 @@ from nnosc.errors import ModelError, ShapeError
 from nnosc.runtime import build
 
 _REAL_P = ctypes.POINTER(ctypes.c_double)
+# Jacobians: long straight-line functions (the largest, 2 MB of C, compiles in
+# 57 s at -O2 and 250 s at -O1, 7.5 s at -O0), used by verification and tests,
+# not by a control step: compiled on first use, without optimization.
+JAC_FLAGS = ("-std=c99", "-O0", "-fPIC")
 _SIG = [
     ctypes.POINTER(_REAL_P),
     ctypes.POINTER(_REAL_P),
@@ -100,31 +104,45 @@ class Robot:
         self.name = self.manifest["robot"]
         self.nq = len(self.manifest["joints"])
         self._prefix = self.manifest["prefix"]
-        self._lib = ctypes.CDLL(str(build.shared_library(self.folder, flags)))
-        self._fns = {
-            info["name"][len(self._prefix):]: _CFunction(self._lib, info) for info in self.manifest["functions"]
-        }
-        self.functions = tuple(self._fns)
+        self._infos = {info["name"][len(self._prefix):]: info for info in self.manifest["functions"]}
+        # The Jacobians are compiled on first use, one file each (see JAC_FLAGS);
+        # everything else, the controllers included, now.
+        self._lazy = {n: i["source"] for n, i in self._infos.items() if "_jac_" in n and "source" in i}
+        base = None
+        if self._lazy:
+            base = tuple(sorted({p.name for p in self.folder.glob("*.c")} - set(self._lazy.values())))
+        self._lib = ctypes.CDLL(str(build.shared_library(self.folder, flags, only=base)))
+        self._libs = {}
+        self._fns = {n: _CFunction(self._lib, i) for n, i in self._infos.items() if n not in self._lazy}
+        self.functions = tuple(self._infos)
+
+    def _fn(self, name: str) -> "_CFunction":
+        if name not in self._infos:
+            raise ModelError(f"{self.name} has no generated function '{name}'")
+        if name not in self._fns:
+            src = self._lazy[name]
+            lib = ctypes.CDLL(str(build.shared_library(self.folder, JAC_FLAGS, only=(src,),
+                                                       name=Path(src).stem)))
+            self._libs[name] = lib
+            self._fns[name] = _CFunction(lib, self._infos[name])
+        return self._fns[name]
 
     def call(self, name: str, *args):
         """Evaluate the generated function ``<prefix><name>``."""
-        try:
-            f = self._fns[name]
-        except KeyError:
-            raise ModelError(f"{self.name} has no generated function '{name}'") from None
-        return f(*args)
+        return self._fn(name)(*args)
 
     def info(self, name: str) -> dict:
         """Manifest entry of ``<prefix><name>``: inputs, outputs, work sizes."""
         try:
-            return self._fns[name].info
+            return self._infos[name]
         except KeyError:
             raise ModelError(f"{self.name} has no generated function '{name}'") from None
 
     def address(self, name: str) -> int:
         """Address of the C function ``<prefix><name>``, for C callers (the core)."""
-        self.info(name)
-        return ctypes.cast(getattr(self._lib, self._prefix + name), ctypes.c_void_p).value
+        self._fn(name)
+        lib = self._libs.get(name, self._lib)
+        return ctypes.cast(getattr(lib, self._prefix + name), ctypes.c_void_p).value
 
     def fk(self, q):
         """Operational coordinates x = (p [m], roll, pitch, yaw [rad]), shape (6,)."""

@@ -46,7 +46,11 @@ def _core(robot: Robot) -> ctypes.CDLL:
     """The core compiled with the robot's generated C (controllers included)."""
     name = robot.name
     defines = (f"-DNNOSC_ROBOT={name}", f"-DNNOSC_ROBOT_UP={name.upper()}", f'-DNNOSC_CTRL_HEADER="{name}_ctrl.h"')
-    path = build.shared_library(robot.folder, extra=((CORE_DIR / "nnosc_sim.c", defines),), name=f"{name}-sim")
+    libs = robot.manifest["control"]["libraries"]
+    # The plant and the three controllers: nothing else of the model.
+    only = tuple(sorted({s for k in ("common", "nn", "id", "pd") for s in libs[k]} | {robot.info("fd")["source"]}))
+    path = build.shared_library(robot.folder, extra=((CORE_DIR / "nnosc_sim.c", defines),), name=f"{name}-sim",
+                                only=only)
     lib = ctypes.CDLL(str(path))
     P, V, LL = ctypes.POINTER(ctypes.c_double), ctypes.c_void_p, ctypes.c_longlong
     for fn, args, res in (

@@ -39,27 +39,66 @@ if(PUMA560_MODEL)
 add_library(puma560_model
   puma560_Bx.c
   puma560_Bx_basic.c
+  puma560_Bx_basic_jac_q.c
+  puma560_Bx_basic_jac_xd.c
+  puma560_Bx_jac_q.c
+  puma560_Bx_jac_xd.c
   puma560_C.c
+  puma560_C_jac_q.c
+  puma560_C_jac_qd.c
   puma560_J.c
   puma560_J_basic.c
+  puma560_J_basic_jac_q.c
+  puma560_J_jac_q.c
   puma560_Jdot.c
   puma560_Jdot_basic.c
+  puma560_Jdot_basic_jac_q.c
+  puma560_Jdot_basic_jac_qd.c
+  puma560_Jdot_jac_q.c
+  puma560_Jdot_jac_qd.c
   puma560_Jdot_qd.c
   puma560_Jdot_qd_basic.c
+  puma560_Jdot_qd_basic_jac_q.c
+  puma560_Jdot_qd_basic_jac_qd.c
+  puma560_Jdot_qd_jac_q.c
+  puma560_Jdot_qd_jac_qd.c
   puma560_M.c
+  puma560_M_jac_q.c
   puma560_Mx.c
   puma560_Mx_basic.c
+  puma560_Mx_basic_jac_q.c
+  puma560_Mx_jac_q.c
   puma560_fd.c
+  puma560_fd_jac_q.c
+  puma560_fd_jac_qd.c
+  puma560_fd_jac_tau.c
+  puma560_fk_jac_q.c
   puma560_friction.c
+  puma560_friction_jac_qd.c
   puma560_fx.c
   puma560_fx_basic.c
+  puma560_fx_basic_jac_q.c
+  puma560_fx_basic_jac_qd.c
+  puma560_fx_jac_q.c
+  puma560_fx_jac_qd.c
   puma560_g.c
+  puma560_g_jac_q.c
   puma560_gx.c
   puma560_gx_basic.c
+  puma560_gx_basic_jac_q.c
+  puma560_gx_jac_q.c
+  puma560_id_control_jac_int_e.c
+  puma560_id_control_jac_xd_est.c
   puma560_nn_control.c
+  puma560_nn_control_jac_obs.c
+  puma560_nn_control_jac_w.c
   puma560_nn_observer.c
+  puma560_nn_observer_jac_obs.c
   puma560_nn_tuning.c
+  puma560_nn_tuning_jac_obs.c
+  puma560_pd_control_jac_xd_est.c
   puma560_pose.c
+  puma560_pose_jac_q.c
 )
 endif()
 
