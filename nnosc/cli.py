@@ -250,6 +250,8 @@ def parser() -> argparse.ArgumentParser:
     from nnosc.verify import report
 
     report.add_parser(sub)
+    from nnosc.runtime import bench
+    bench.add_parser(sub)
     return ap
 
 
