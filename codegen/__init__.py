@@ -4,12 +4,13 @@ terms and their emission. Nothing here imports the runtime or verification."""
 from __future__ import annotations
 
 import re
+import warnings
 from pathlib import Path
 
 import numpy as np
 
 from nnosc.codegen import baselines, bridge, cmake, controller, embed, emit, opspace, urdf
-from nnosc.errors import ModelError
+from nnosc.errors import ModelError, ModelWarning
 
 PUMA560_URDF = Path(__file__).parent / "robots" / "puma560" / "puma560.urdf"
 PUMA560_TIP = "flange"
@@ -26,6 +27,7 @@ def generate(
     R_ref: np.ndarray | None = None,
     q_ref: np.ndarray | None = None,
     layout: controller.NNLayout | None = None,
+    strict: bool = False,
 ) -> Path:
     """Generate the C model of a 6-dof arm; return the folder written.
 
@@ -40,8 +42,15 @@ def generate(
         R_ref is not given (default: PUMA560_QREF for the shipped PUMA, else
         zeros).
     layout : neural-network sizes of the controller (default: NNLayout()).
+    strict : physical inconsistencies of the URDF (impossible inertias,
+        unordered limits) are an error instead of a :class:`ModelWarning`.
     """
     desc = urdf.read(urdf_path, tip)
+    for problem in desc.problems:
+        if strict:
+            more = f" (and {len(desc.problems) - 1} more)" if len(desc.problems) > 1 else ""
+            raise ModelError(f"{problem}{more}; generate without --strict to accept it")
+        warnings.warn(problem, ModelWarning, stacklevel=2)
     name = _c_name(name or desc.name)
     prims = bridge.joint_space(desc.path, desc.tip, desc.params.armature)
     if R_ref is None:

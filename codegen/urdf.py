@@ -24,6 +24,7 @@ from pathlib import Path
 
 import numpy as np
 
+from nnosc.codegen import consistency
 from nnosc.errors import ModelError
 
 NNOSC_NS = "urn:nnosc:urdf"
@@ -53,6 +54,7 @@ class RobotDescription:
     tip: str
     joints: tuple[str, ...]  # moving joints, root to tip
     params: JointParams
+    problems: tuple[str, ...] = ()  # physical inconsistencies (consistency.problems)
 
 
 def _float(elem: ET.Element, attr: str, where: str) -> float:
@@ -138,6 +140,7 @@ def read(path: str | Path, tip: str) -> RobotDescription:
         tip=tip,
         joints=tuple(j.get("name") for j in moving),
         params=_params(moving),
+        problems=tuple(consistency.problems(root)),
     )
 
 

@@ -48,7 +48,17 @@ def _cmd_generate(args: argparse.Namespace) -> int:
     hidden = tuple(int(k) for k in args.hidden)
     layout = NNLayout(hidden=hidden, activation=args.activation)
     t0 = time.perf_counter()
-    folder = codegen.generate(urdf, tip, args.out, name=args.name, R_ref=R_ref, q_ref=args.ref_q, layout=layout)
+    import warnings
+
+    from nnosc.errors import ModelWarning
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", ModelWarning)
+        folder = codegen.generate(urdf, tip, args.out, name=args.name, R_ref=R_ref, q_ref=args.ref_q, layout=layout,
+                                  strict=args.strict)
+    for w in caught:
+        if issubclass(w.category, ModelWarning):
+            print(f"nnosc: warning: {w.message}", file=sys.stderr)
     elapsed = time.perf_counter() - t0
     files = sorted(folder.iterdir())
     total = sum(f.stat().st_size for f in files)
@@ -213,6 +223,8 @@ def parser() -> argparse.ArgumentParser:
     gen.add_argument("--hidden", type=_floats(4), default=[10, 10, 10, 10], metavar="K_M,K_B,K_g,K_f",
                      help="hidden-layer sizes of the M_x, B_x, g_x, f_x networks (default: 10 each)")
     gen.add_argument("--activation", default="sigmoid", help="sigmoid or tanh (default: sigmoid)")
+    gen.add_argument("--strict", action="store_true",
+                     help="physically impossible inertias or unordered limits are an error, not a warning")
     gen.set_defaults(run=_cmd_generate)
 
     simc = sub.add_parser("simulate", help="run one controller on the paper's circle")

@@ -23,3 +23,7 @@ class BuildError(NnoscError):
 
 class ShapeError(NnoscError, ValueError):
     """An array passed to a generated function has the wrong shape."""
+
+
+class ModelWarning(UserWarning):
+    """The robot description is physically inconsistent but usable."""

@@ -138,6 +138,11 @@ def urdf() -> str:
     out = [
         '<?xml version="1.0"?>\n',
         "<!-- Written by codegen/robots/puma560/make_urdf.py; edit the table there. -->\n",
+        "<!-- The inertias are Armstrong, Khatib and Burdick (1986) as the Robotics Toolbox\n"
+        "     tabulates them, kept as published: link1 has mass 0 and only its inertia about\n"
+        "     joint 1's axis (nothing else of it acts on the chain), and link3's principal\n"
+        "     moments (0.066, 0.086, 0.0125) break the triangle inequality. No rigid body has\n"
+        "     them; nnosc generate warns about both (its strict option: an error). -->\n",
         '<robot name="puma560" xmlns:nnosc="urn:nnosc:urdf">\n',
         '  <link name="base_link"/>\n',
     ]

@@ -1,5 +1,10 @@
 <?xml version="1.0"?>
 <!-- Written by codegen/robots/puma560/make_urdf.py; edit the table there. -->
+<!-- The inertias are Armstrong, Khatib and Burdick (1986) as the Robotics Toolbox
+     tabulates them, kept as published: link1 has mass 0 and only its inertia about
+     joint 1's axis (nothing else of it acts on the chain), and link3's principal
+     moments (0.066, 0.086, 0.0125) break the triangle inequality. No rigid body has
+     them; nnosc generate warns about both (its strict option: an error). -->
 <robot name="puma560" xmlns:nnosc="urn:nnosc:urdf">
   <link name="base_link"/>
   <joint name="joint1" type="revolute">
