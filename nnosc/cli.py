@@ -129,6 +129,12 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         raise NnoscError(f"{exc} (log up to then in {path})") from None
     m = experiment.metrics(log, cfg, args.controller)
     m["path"] = facts
+    if args.controller == "nn":
+        from nnosc.runtime import learning
+
+        setup, _ = experiment.prepare(robot, cfg, "nn", seconds=args.duration)
+        err = learning.model_errors(robot, cfg, log, setup)
+        m["model_error"] = {k: err[k] for k in (*learning.NETWORKS, "total")}
     if args.log:
         _save_log(args.log, log)
     if args.json:
@@ -138,6 +144,9 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         for key in ("peak_error_mm", "rms_error_mm"):
             print(f"  {key:<14} " + "  ".join(f"{a}={v:.3f}" for a, v in m[key].items()))
         print(f"  saturated {100 * m['saturated_fraction']:.2f} %, weight norm max {m['weight_norm_max']:.3g}")
+        if "model_error" in m:
+            print("  network vs true term, relative RMS over the last two periods: " + "  ".join(
+                f"{k}={v['relative_rms']:.3f}" for k, v in m["model_error"].items()))
     return 0
 
 
