@@ -117,9 +117,17 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         config.check_run(cfg, args.duration, what=f"--duration {args.duration:g}")
     if args.log:
         _check_log_path(args.log)
+    if args.weights_out:
+        _check_log_path(args.weights_out)
+    if (args.weights_in or args.freeze_after is not None or args.weights_out) and args.controller != "nn":
+        raise NnoscError("--weights-in, --weights-out and --freeze-after are for --controller nn")
+    if args.freeze_after is not None and not args.freeze_after >= 0:
+        raise NnoscError(f"--freeze-after {args.freeze_after:g} must be a time >= 0 s")
+    w0 = _load_weights(args.weights_in) if args.weights_in else None
     robot = nnosc.load(args.robot or cfg["robot"]["name"])
     try:
-        log, facts = experiment.run(robot, cfg, args.controller, seconds=args.duration)
+        log, facts = experiment.run(robot, cfg, args.controller, seconds=args.duration, w0=w0,
+                                    freeze_after=args.freeze_after)
     except SimulationError as exc:
         path = args.log or Path(f"nnosc-failed-{args.controller}.npz")
         try:
@@ -132,11 +140,13 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     if args.controller == "nn":
         from nnosc.runtime import learning
 
-        setup, _ = experiment.prepare(robot, cfg, "nn", seconds=args.duration)
+        setup, _ = experiment.prepare(robot, cfg, "nn", seconds=args.duration, w0=w0, freeze_after=args.freeze_after)
         err = learning.model_errors(robot, cfg, log, setup)
         m["model_error"] = {k: err[k] for k in (*learning.NETWORKS, "total")}
     if args.log:
         _save_log(args.log, log)
+    if args.weights_out:
+        _save_weights(args.weights_out, log["w_final"])
     if args.json:
         print(json.dumps(m, sort_keys=True))
     else:
@@ -175,6 +185,36 @@ def _save_log(path: Path, log: dict) -> Path:
     return path
 
 
+def _load_weights(path: Path):
+    """NN weights from a .npy file (a vector), checked against the robot later."""
+    import numpy as np
+
+    try:
+        w = np.load(path, allow_pickle=False)
+    except (OSError, ValueError) as exc:
+        raise NnoscError(f"cannot read weights from {path}: {exc}") from None
+    if w.ndim != 1 or not np.issubdtype(w.dtype, np.floating):
+        raise NnoscError(f"{path} does not hold a vector of weights (shape {w.shape}, {w.dtype})")
+    return w
+
+
+def _save_weights(path: Path, w) -> None:
+    """The weights as .npy, written whole or not at all."""
+    import os
+    import tempfile
+
+    import numpy as np
+
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".npy", dir=path.parent if str(path.parent) else ".")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            np.save(f, np.asarray(w, dtype=float))
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
 def _cmd_paper(args: argparse.Namespace) -> int:
     import nnosc
     from nnosc.runtime import config, paper
@@ -206,8 +246,12 @@ def _cmd_export_params(args: argparse.Namespace) -> int:
 
     if args.out is not None:
         params.check_writable(args.out)
+    w0 = _load_weights(args.weights) if args.weights else None
     robot, cfg = _load_experiment(args)
-    text = params.header(robot, cfg, source=str(args.config) if args.config else "the shipped config")
+    source = str(args.config) if args.config else "the shipped config"
+    if args.weights:
+        source += f", NN weights from {args.weights.name}"
+    text = params.header(robot, cfg, source=source, w0=w0)
     if args.out is None:
         sys.stdout.write(text)
     else:
@@ -248,6 +292,10 @@ def parser() -> argparse.ArgumentParser:
                       help="write the log (NPZ) here; on failure it is written anyway, by default to "
                            "./nnosc-failed-<controller>.npz")
     simc.add_argument("--json", action="store_true", help="print one JSON object")
+    simc.add_argument("--weights-in", type=Path, metavar="FILE.npy", help="NN: start from these weights")
+    simc.add_argument("--weights-out", type=Path, metavar="FILE.npy", help="NN: save the final weights here")
+    simc.add_argument("--freeze-after", type=float, metavar="S",
+                      help="NN: tuning rates zero from this time [s] on (0: frozen weights)")
     simc.set_defaults(run=_cmd_simulate)
 
     pap = sub.add_parser("paper", help="the paper's experiment: Table 1, Figures 1-2, logs")
@@ -266,6 +314,8 @@ def parser() -> argparse.ArgumentParser:
     exp.add_argument("--set", action="append", metavar="SECTION.KEY=VALUE",
                      help="override a config value (TOML syntax), repeatable")
     exp.add_argument("--out", type=Path, help="header to write (default: standard output)")
+    exp.add_argument("--weights", type=Path, metavar="FILE.npy",
+                     help="NN initial weights (e.g. from simulate --weights-out) instead of the config's")
     exp.set_defaults(run=_cmd_export_params)
 
     from nnosc.verify import report

@@ -116,8 +116,21 @@ def initial_weights(robot: Robot, cfg: dict) -> np.ndarray:
     return np.concatenate(parts)
 
 
-def prepare(robot: Robot, cfg: dict, controller: str, seconds: float | None = None) -> tuple[Setup, dict]:
-    """A Setup for one controller and the path facts (cond(J_a), M_m, (51) margin)."""
+def check_weights(robot: Robot, w) -> np.ndarray:
+    """Weights of the robot's NN layout, finite, as a float array."""
+    w = np.asarray(w, dtype=float).ravel()
+    nw = robot.manifest["nn_layout"]["size"]
+    if w.size != nw:
+        raise NnoscError(f"the weights have {w.size} values; {robot.name}'s networks have {nw}")
+    if not np.all(np.isfinite(w)):
+        raise NnoscError("the weights contain NaN or inf")
+    return w
+
+
+def prepare(robot: Robot, cfg: dict, controller: str, seconds: float | None = None,
+            w0: np.ndarray | None = None, freeze_after: float | None = None) -> tuple[Setup, dict]:
+    """A Setup for one controller and the path facts (cond(J_a), M_m, (51) margin);
+    w0 and freeze_after as for :func:`run`."""
     sim = cfg["simulation"]
     h = 1.0 / float(sim["control_rate_hz"])
     T = duration(cfg) if seconds is None else float(seconds)
@@ -136,21 +149,25 @@ def prepare(robot: Robot, cfg: dict, controller: str, seconds: float | None = No
         controller=controller, q0=q0, ref=ref, h=h, n_sub=int(sim["plant_substeps"]),
         tau_max=np.asarray(sim["torque_limit"], float), enc_res=config_mod.encoder_resolution(cfg),
         gain_nn=g.nn, tune=g.tune, gain_id=g.id, gain_pd=g.pd,
-        vel_filter_tc=float(sim["velocity_filter_tc"]), w0=initial_weights(robot, cfg),
-        log_every=int(sim.get("log_every", 1)),
+        vel_filter_tc=float(sim["velocity_filter_tc"]),
+        w0=initial_weights(robot, cfg) if w0 is None else check_weights(robot, w0),
+        log_every=int(sim.get("log_every", 1)), freeze_after=freeze_after,
     )
     return setup, facts
 
 
 def run(robot: Robot, cfg: dict, controller: str, seconds: float | None = None,
-        simulator: Simulator | None = None, progress=None) -> tuple[dict, dict]:
+        simulator: Simulator | None = None, progress=None, w0: np.ndarray | None = None,
+        freeze_after: float | None = None) -> tuple[dict, dict]:
     """Run one controller; return (log, facts).
 
     progress : optional callable(done_steps, total_steps) called between chunks.
+    w0 : NN initial weights instead of :func:`initial_weights` (a warm start).
+    freeze_after : [s] NN tuning rates are zero from then on (0: frozen weights).
     """
     if controller not in CONTROLLERS:
         raise NnoscError(f"unknown controller '{controller}' (choose from {', '.join(CONTROLLERS)})")
-    setup, facts = prepare(robot, cfg, controller, seconds)
+    setup, facts = prepare(robot, cfg, controller, seconds, w0=w0, freeze_after=freeze_after)
     log = (simulator or Simulator(robot)).run(setup, progress=progress)
     return log, facts
 

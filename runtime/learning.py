@@ -17,6 +17,7 @@ from nnosc.errors import NnoscError
 from nnosc.runtime import params as params_mod
 from nnosc.runtime.controller import Controller
 from nnosc.runtime.robot import Robot
+from nnosc.runtime.sim import freeze_step
 
 NETWORKS = ("M", "B", "g", "f")
 
@@ -58,8 +59,11 @@ def model_errors(robot: Robot, cfg: dict, log: dict, setup, last_periods: int = 
     start = np.searchsorted(t, t[-1] - last_periods * cfg["trajectory"]["period"] + 1e-9)
     est = {k: [] for k in NETWORKS}
     true = {k: [] for k in NETWORKS}
+    k_freeze = freeze_step(setup)
     ctrl.reset(qm[0])
     for k in range(steps):
+        if k == k_freeze:
+            ctrl.params.tune[:] = [0.0] * len(ctrl.params.tune)
         tau = ctrl.step(qm[k], setup.ref[k])
         if not np.array_equal(tau, log["tau"][k]):
             raise NnoscError(f"the replay differs from the run at step {k}: not the run's setup")

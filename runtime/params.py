@@ -70,12 +70,13 @@ def _initializer(fields: list, vals: dict) -> str:
     return "{\n" + ",\n".join(parts) + "\n}"
 
 
-def header(robot: Robot, cfg: dict, source: str = "the shipped config") -> str:
-    """A C header with the three params initializers and the task's constants."""
+def header(robot: Robot, cfg: dict, source: str = "the shipped config", w0: np.ndarray | None = None) -> str:
+    """A C header with the three params initializers and the task's constants;
+    ``w0``: NN initial weights instead of the config's (learned ones, say)."""
     p = robot.manifest["prefix"][:-1]
     up = p.upper()
     structs = robot.manifest["control"]["structs"]
-    setup, _ = experiment.prepare(robot, cfg, "nn")
+    setup, _ = experiment.prepare(robot, cfg, "nn", w0=w0)
     tr = cfg["trajectory"]
     center = robot.fk(np.asarray(tr["center_q"], float))
     axes = experiment.trajectory.PLANES[tr.get("plane", "xy")]

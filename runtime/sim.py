@@ -85,6 +85,7 @@ class Setup:
     vel_filter_tc: float
     w0: np.ndarray  # initial NN weights
     log_every: int = 1
+    freeze_after: float | None = None  # [s] NN: tuning rates zero from then on (None: never)
 
 
 class Simulator:
@@ -132,9 +133,12 @@ class Simulator:
         log = np.zeros((cap, LOG_WIDTH))
         # Chunks of whole log periods (about 1 s) so a caller can show progress.
         chunk = max(s.log_every, int(round(1.0 / s.h)) // s.log_every * s.log_every)
+        k_freeze = freeze_step(s)
         k0, count = 0, 0
         while k0 < steps and status == 0:
-            n = min(chunk, steps - k0)
+            if k0 == k_freeze:
+                params.tune[:] = [0.0] * len(params.tune)  # the context reads these params at each step
+            n = min(chunk, steps - k0, (k_freeze - k0) if k_freeze > k0 else steps)
             done, got = ctypes.c_longlong(0), ctypes.c_longlong(0)
             status = self._core.nnosc_sim_run(sim, ref[k0:].ctypes.data_as(P), n, log[count:].ctypes.data_as(P),
                                               cap - count, ctypes.byref(done), ctypes.byref(got))
@@ -164,6 +168,15 @@ class Simulator:
             return f"{what[name]} (its step returned {name})" if name in what else f"the controller returned {name}"
         return {1: "NaN or inf in the plant", 2: "bad arguments to the core",
                 3: "a generated function failed"}.get(status, f"status {status}")
+
+
+def freeze_step(s: Setup) -> int:
+    """The first control period with zero tuning rates (-1: none)."""
+    if s.controller != "nn" or s.freeze_after is None:
+        return -1
+    if not s.freeze_after >= 0:
+        raise SimulationError(f"freeze_after must be a time >= 0 s, not {s.freeze_after}")
+    return int(np.ceil(s.freeze_after / s.h - 1e-9))
 
 
 def split_log(log: np.ndarray) -> dict:

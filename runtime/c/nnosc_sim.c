@@ -165,7 +165,7 @@ int nnosc_sim_run(void *sim, const double *ref, long long n_steps, double *log, 
       sat = s->c.pd.saturated;
     }
     if (s->ctrl_status) return NNOSC_CONTROLLER;
-    if (k % s->log_every == 0 && *log_count < log_capacity) {
+    if (s->step % s->log_every == 0 && *log_count < log_capacity) {
       double *rec = log + *log_count * NNOSC_LOG_WIDTH;
       if (R(_ctrl_fk)(s->q, xtrue, s->arg, s->res, s->iw, s->w)) return NNOSC_FNERROR;
       rec[0] = s->t;
