@@ -290,8 +290,7 @@ int puma560_nn_set_weights(puma560_nn_ctx *ctx, const casadi_real *w) {
 int puma560_nn_step(puma560_nn_ctx *ctx, const casadi_real *q_m, const casadi_real *ref, casadi_real *tau) {
   const puma560_nn_params *p;
   casadi_real *fr, *x, *J, *xhat_dot, *xd_r, *xdd_r, *xd_0, *s, *qhat_dot, *obs_next;
-  casadi_real *zq = ctx->z_q, *zb = ctx->z_b, *zf = ctx->z_f, *gM = ctx->grad, *gB = gM + NQ * NQ;
-  casadi_real *yM = ctx->y, *yB = yM + NQ * NQ, *yg = yB + NQ * NQ, *yf = yg + NQ;
+  casadi_real *zq, *zb, *zf, *gM, *gB, *yM, *yB, *yg, *yf;
   const casadi_real *w, *tune, *kv;
   casadi_real *wn, F[NQ], tc[NQ], h, kappa, b, bound = 0;
   int i, j;
@@ -301,6 +300,8 @@ int puma560_nn_step(puma560_nn_ctx *ctx, const casadi_real *q_m, const casadi_re
   if (!ctx || !ctx->params || !q_m || !ref) return PUMA560_EBADARG;
   if (!puma560_ctrl_finite(q_m, NQ) || !puma560_ctrl_finite(ref, PUMA560_NREF)) return PUMA560_EINPUT;
   p = ctx->params;
+  zq = ctx->z_q; zb = ctx->z_b; zf = ctx->z_f; gM = ctx->grad; gB = gM + NQ * NQ;
+  yM = ctx->y; yB = yM + NQ * NQ; yg = yB + NQ * NQ; yf = yg + NQ;
   h = p->h;
   tune = p->tune;
   kappa = tune[4 * NQ + 4];
