@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from nnosc.errors import NnoscError
-from nnosc.runtime import experiment
+from nnosc.runtime import experiment, paper
 from nnosc.runtime.robot import Robot
 
 KINDS = ("nn", "id", "pd")
@@ -126,8 +126,8 @@ def check_writable(path: Path) -> None:
         raise NnoscError(f"{path} is a folder; give a file name")
     if not parent.is_dir():
         raise NnoscError(f"cannot write {path}: folder {parent} does not exist")
-    if not os.access(parent, os.W_OK):
-        raise NnoscError(f"cannot write {path}: folder {parent} is not writable")
+    # A real probe, as for the other outputs: os.access says yes to root.
+    paper.check_out(parent, what=str(path))
 
 
 def write(path: str | Path, text: str) -> Path:
